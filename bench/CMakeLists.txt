@@ -1,0 +1,2 @@
+add_executable(ocular_render_bench render_bench.cpp)
+target_link_libraries(ocular_render_bench PRIVATE ocular_cpu_ref ocular_common)

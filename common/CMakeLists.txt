@@ -1,0 +1,20 @@
+add_library(ocular_common STATIC
+  bonds.cpp
+  camera.cpp
+  color.cpp
+  color_scheme.cpp
+  default_scene.cpp
+  element_data.cpp
+  frame.cpp
+  image_io.cpp
+  representation.cpp
+  scene.cpp
+  scene_json.cpp
+  selection.cpp
+  structure_info.cpp
+  structure_io.cpp
+)
+target_include_directories(ocular_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ocular_common
+  PUBLIC TBB::tbb
+  PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json PkgConfig::OIIO ocular_scenes_embedded)

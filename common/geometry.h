@@ -1,0 +1,42 @@
+// Backend-neutral primitives that representations produce from structures
+// (representation.h). Both backends lower exactly this; neither sees Structure.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "common/color.h"
+#include "common/vec3.h"
+
+namespace ocular {
+
+struct SpherePrim {
+  Vec3d center;      // Angstrom, world space
+  double radius;     // Angstrom
+  Rgb color;         // linear albedo
+  int32_t atom_id;   // global atom index (>= 0)
+};
+
+// A finite cylinder from p0 to p1. An end with cap == false is open: the stick
+// representations close it with a sphere of the same radius at the atom.
+struct CylinderPrim {
+  Vec3d p0, p1;
+  double radius;
+  Rgb color;
+  int32_t atom_id;
+  bool cap0 = false, cap1 = false;
+};
+
+struct SceneGeometry {
+  std::vector<SpherePrim> spheres;
+  std::vector<CylinderPrim> cylinders;
+
+  bool empty() const { return spheres.empty() && cylinders.empty(); }
+  Bounds3d bounds() const {
+    Bounds3d b;
+    for (const auto& s : spheres) b.add_sphere(s.center, s.radius);
+    for (const auto& c : cylinders) { b.add_sphere(c.p0, c.radius); b.add_sphere(c.p1, c.radius); }
+    return b;
+  }
+};
+
+}  // namespace ocular

@@ -1,0 +1,121 @@
+// The backend-neutral scene: what to draw, how to color it, from where, and how to
+// render it. Parsed from JSON by scene_json.h, or built by default_scene.h.
+// Lengths in Angstrom; angles in degrees only where they come from the user (fov_deg).
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/color.h"
+#include "common/structure.h"
+#include "common/vec3.h"
+
+namespace ocular {
+
+enum class ReprType { Spacefill, Sas, Sticks, BallAndStick };
+enum class ColorScheme { Element, Chain, ResidueIndex, BFactor, Uniform };
+enum class Projection { Perspective, Orthographic };
+enum class LightSpace { Camera, World };
+enum class AoMethod { Ray, None };  // the reference computes true ray-traced AO
+
+// Names used in JSON and on the command line ("spacefill", "sas", "sticks",
+// "ball-and-stick"; "element", "chain", "residue", "bfactor", "uniform").
+const char* to_string(ReprType t);
+const char* to_string(ColorScheme c);
+bool parse_repr_type(const std::string& s, ReprType* out);
+bool parse_color_scheme(const std::string& s, ColorScheme* out);
+
+struct ColorSpec {
+  ColorScheme scheme = ColorScheme::Element;
+  Rgb uniform{0.8f, 0.8f, 0.8f};          // linear, for Uniform
+  Rgb low{0.05f, 0.15f, 0.9f};            // BFactor gradient ends (linear)
+  Rgb high{0.9f, 0.05f, 0.05f};
+  // BFactor range; NaN = take min/max over the selection.
+  double bfactor_min = std::numeric_limits<double>::quiet_NaN();
+  double bfactor_max = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct Representation {
+  ReprType type = ReprType::Spacefill;
+  int structure = 0;               // index into Scene::structures
+  std::string selection = "all";   // selection.h language
+  ColorSpec color;
+  double radius_scale = 1.0;       // spacefill/SAS sphere = scale * vdW (+ probe)
+  double probe_radius_A = 1.4;     // SAS
+  double stick_radius_A = 0.2;     // sticks, ball-and-stick
+  double ball_scale = 0.25;        // ball-and-stick: sphere = ball_scale * vdW
+};
+
+struct StructureSource {
+  std::string path;                // as given (resolved against the scene's folder)
+  int model = 1;                   // 1-based model index
+  std::shared_ptr<const Structure> data;  // filled by load_scene_structures()
+};
+
+struct CameraSpec {
+  Projection projection = Projection::Perspective;
+  bool auto_frame = true;          // fit the framed selection; eye/target then derived
+  std::string frame_selection = "all";
+  Vec3d view_direction{0, 0, -1};  // auto-framing looks along this (world)
+  Vec3d eye{0, 0, 100}, target{0, 0, 0}, up{0, 1, 0};
+  double fov_deg = 30.0;           // vertical field of view (perspective)
+  double ortho_height_A = 50.0;    // visible height (orthographic, explicit camera)
+  double margin = 1.05;            // auto-framing: >1 leaves a border
+};
+
+struct DirectionalLight {
+  Vec3d direction{-1, 1, 1};       // towards the light (normalized on use)
+  LightSpace space = LightSpace::Camera;  // camera: x right, y up, z towards the viewer
+  Rgb color{1, 1, 1};
+  double intensity = 1.0;
+};
+
+// Local lighting: color = AO * (ambient*albedo + sum_l I_l*(diffuse*albedo*max(0,n.l)
+//                                   + specular*max(0,n.h)^shininess))
+struct Material {
+  double ambient = 0.35, diffuse = 0.65, specular = 0.25, shininess = 40.0;
+};
+
+struct ImageSpec {
+  int width = 800, height = 600;
+  Rgb background{1, 1, 1};         // linear
+};
+
+struct AoSpec {
+  AoMethod method = AoMethod::Ray;
+  double max_distance_A = std::numeric_limits<double>::infinity();  // occlusion range
+};
+
+struct RenderSpec {
+  int spp = 64;                    // samples per pixel cap
+  double target_error = 0.0;       // stop when every covered pixel's AO stderr <= this (0: off)
+  double time_budget_s = 0.0;      // stop after this much time (0: off)
+  uint64_t seed = 0;
+};
+
+// AOV layers beyond color (R G B A, always written). Defaults: all.
+struct AovRequest {
+  bool depth = true;      // Z
+  bool normal = true;     // N.X N.Y N.Z
+  bool ao = true;         // AO, AO_stderr
+  bool albedo = true;     // albedo.R albedo.G albedo.B
+  bool atom_id = true;    // atom_id
+};
+
+struct Scene {
+  std::string base_dir;            // folder of the scene file (structure paths are relative to it)
+  std::vector<StructureSource> structures;
+  std::vector<Representation> representations;
+  CameraSpec camera;
+  std::vector<DirectionalLight> lights{DirectionalLight{}};
+  Material material;
+  ImageSpec image;
+  AoSpec ao;
+  RenderSpec render;
+  AovRequest aovs;
+};
+
+}  // namespace ocular
