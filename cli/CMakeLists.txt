@@ -2,6 +2,9 @@ add_executable(ocular
   main.cpp
   render_command.cpp
   info_command.cpp
+  commands.h
   progress_bar.cpp
+  progress_bar.h
 )
+target_include_directories(ocular PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(ocular PRIVATE ocular_cpu_ref ocular_common CLI11::CLI11)

@@ -1,1 +1,194 @@
-// placeholder: filled in by its owner
+// `ocular render [SCENE.json | STRUCTURE] [-o OUT.exr] [--backend ref] [--spp N]
+//  [--target-error E] [--time-budget S] [--size WxH] [--seed S] [--threads T]
+//  [--repr R] [--ao ray|none] [--ao-distance A] [--quiet]`
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/commands.h"
+#include "cli/progress_bar.h"
+#include "common/default_scene.h"
+#include "common/error.h"
+#include "common/image_io.h"
+#include "common/representation.h"
+#include "common/scene_json.h"
+#include "cpu_ref/embree_scene.h"
+#include "cpu_ref/reference_renderer.h"
+
+namespace ocular::cli {
+
+namespace {
+
+struct RenderArgs {
+  std::string input;
+  std::string output = "ocular.exr";
+  std::string backend = "ref";
+  std::optional<int> spp;
+  std::optional<double> target_error;
+  std::optional<double> time_budget_s;
+  std::string size;
+  std::optional<uint64_t> seed;
+  int threads = 0;
+  std::string repr;
+  std::string ao;
+  std::string ao_distance;
+  bool quiet = false;
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string replace_extension(const std::string& path, const std::string& ext) {
+  size_t slash = path.find_last_of('/');
+  size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + ext;
+  return path.substr(0, dot) + ext;
+}
+
+void parse_size(const std::string& text, int* w, int* h) {
+  int a = 0, b = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X'))
+    throw InputError("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1024x768");
+  if (a < 1 || b < 1 || a > 16384 || b > 16384)
+    throw InputError("--size '" + text + "': width and height must be between 1 and 16384");
+  *w = a;
+  *h = b;
+}
+
+Scene make_scene(const RenderArgs& args) {
+  Scene scene;
+  if (args.input.empty()) {
+    scene = default_scene();
+    if (!args.repr.empty()) {
+      ReprType t;
+      if (!parse_repr_type(args.repr, &t))
+        throw InputError("--repr '" + args.repr + "': unknown representation (spacefill, sas, sticks, ball-and-stick)");
+      scene.representations[0].type = t;
+    }
+  } else if (ends_with(args.input, ".json")) {
+    if (!args.repr.empty()) throw InputError("--repr applies to a structure file, not to a scene: set it in " + args.input);
+    scene = load_scene_file(args.input);
+  } else {
+    ReprType t = ReprType::Spacefill;
+    if (!args.repr.empty() && !parse_repr_type(args.repr, &t))
+      throw InputError("--repr '" + args.repr + "': unknown representation (spacefill, sas, sticks, ball-and-stick)");
+    scene = scene_for_structure(args.input, t);
+  }
+  if (args.spp) {
+    if (*args.spp < 1) throw InputError("--spp must be at least 1");
+    scene.render.spp = *args.spp;
+  }
+  if (args.target_error) {
+    if (!(*args.target_error >= 0) || !std::isfinite(*args.target_error))
+      throw InputError("--target-error must be a finite number >= 0");
+    scene.render.target_error = *args.target_error;
+    // An explicit target error with no explicit --spp lets the render run until it is met.
+    if (!args.spp && *args.target_error > 0) scene.render.spp = 1 << 16;
+  }
+  if (args.time_budget_s) {
+    if (!(*args.time_budget_s >= 0) || !std::isfinite(*args.time_budget_s))
+      throw InputError("--time-budget must be a finite number of seconds >= 0");
+    scene.render.time_budget_s = *args.time_budget_s;
+    if (!args.spp && *args.time_budget_s > 0) scene.render.spp = 1 << 16;
+  }
+  if (args.seed) scene.render.seed = *args.seed;
+  if (!args.size.empty()) parse_size(args.size, &scene.image.width, &scene.image.height);
+  if (!args.ao.empty()) {
+    if (args.ao == "ray") scene.ao.method = AoMethod::Ray;
+    else if (args.ao == "none") scene.ao.method = AoMethod::None;
+    else throw InputError("--ao '" + args.ao + "': the reference backend supports 'ray' and 'none'");
+  }
+  if (!args.ao_distance.empty()) {
+    if (args.ao_distance == "inf") {
+      scene.ao.max_distance_A = HUGE_VAL;
+    } else {
+      char* end = nullptr;
+      double d = std::strtod(args.ao_distance.c_str(), &end);
+      if (end == args.ao_distance.c_str() || *end != '\0' || !(d > 0))
+        throw InputError("--ao-distance '" + args.ao_distance + "': expected a positive distance in A or 'inf'");
+      scene.ao.max_distance_A = d;
+    }
+  }
+  return scene;
+}
+
+int run_render(const RenderArgs& args) {
+  if (args.backend != "ref")
+    throw InputError("--backend '" + args.backend + "': this build has the reference backend 'ref' only");
+  if (args.threads < 0) throw InputError("--threads must be >= 0");
+  std::unique_ptr<tbb::global_control> limit;
+  if (args.threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(args.threads));
+
+  const bool png_only = ends_with(args.output, ".png");
+  if (!png_only && !ends_with(args.output, ".exr"))
+    throw InputError("-o '" + args.output + "': the output must end in .exr (EXR + PNG preview) or .png");
+
+  Scene scene = make_scene(args);
+  load_scene_structures(scene);
+  GeometryStats gstats;
+  SceneGeometry geometry = build_geometry(scene, &gstats);
+  if (!args.quiet)
+    for (const std::string& w : gstats.warnings) std::fprintf(stderr, "ocular: warning: %s\n", w.c_str());
+  if (geometry.empty()) throw InputError("nothing to render: no representation selects any atom");
+  Camera camera = make_camera(scene, geometry);
+
+  EmbreeDevice device;
+  EmbreeScene embree(device, geometry);
+  ProgressBar bar(!args.quiet && ProgressBar::stderr_is_terminal());
+  ReferenceOptions opt;
+  opt.spp = scene.render.spp;
+  opt.target_error = scene.render.target_error;
+  opt.time_budget_s = scene.render.time_budget_s;
+  opt.seed = scene.render.seed;
+  opt.interrupter = &bar;
+  ReferenceStats rs;
+  Frame frame = render_reference(embree, camera, scene, opt, &rs);
+  bar.finish();
+
+  std::string png = png_only ? args.output : replace_extension(args.output, ".png");
+  if (!png_only) write_exr(frame, args.output);
+  write_png(frame, png);
+  if (!args.quiet) {
+    std::string what = png_only ? png : args.output + ", " + png;
+    std::fprintf(stderr,
+                 "ocular: wrote %s (%dx%d, %zu primitives, %d spp max, AO stderr mean %.4f max %.4f%s, BVH %.3f s, "
+                 "render %.2f s)\n",
+                 what.c_str(), frame.width, frame.height, embree.primitive_count(), rs.max_spp_taken,
+                 rs.ao_stderr_mean, rs.ao_stderr_max,
+                 rs.stopped_by_time ? ", stopped by time budget" : (rs.converged ? ", target error reached" : ""),
+                 embree.build_seconds(), rs.render_seconds);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Runner add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a scene (or a structure file) to a multi-layer EXR and a PNG");
+  cmd->add_option("scene", args->input,
+                  "Scene .json, or a structure file (.pdb/.cif/.ent, optionally .gz); default: embedded crambin (1CRN)");
+  cmd->add_option("-o,--output", args->output, "Output .exr (a .png preview is written beside it) or .png")
+      ->capture_default_str();
+  cmd->add_option("--backend", args->backend, "Backend: ref (Embree reference)")->capture_default_str();
+  cmd->add_option("--spp", args->spp, "Samples per pixel (cap)");
+  cmd->add_option("--target-error", args->target_error, "Stop when every covered pixel's AO standard error <= E");
+  cmd->add_option("--time-budget", args->time_budget_s, "Stop after this many seconds (checked between passes)");
+  cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT");
+  cmd->add_option("--seed", args->seed, "Random seed (same seed, same image, any thread count)");
+  cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
+  cmd->add_option("--repr", args->repr, "Representation for a structure file: spacefill, sas, sticks, ball-and-stick");
+  cmd->add_option("--ao", args->ao, "Ambient occlusion: ray (true Monte-Carlo) or none");
+  cmd->add_option("--ao-distance", args->ao_distance, "Occlusion range in A, or inf (unbounded)");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress bar and no summary");
+  return [args] { return run_render(*args); };
+}
+
+}  // namespace ocular::cli

@@ -12,6 +12,7 @@ add_library(ocular_common STATIC
   scene_json.cpp
   selection.cpp
   structure_info.cpp
+  strict_json.cpp
   structure_io.cpp
 )
 target_include_directories(ocular_common PUBLIC ${PROJECT_SOURCE_DIR})

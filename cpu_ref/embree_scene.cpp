@@ -1,1 +1,211 @@
-// placeholder: filled in by its owner
+#include "cpu_ref/embree_scene.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "common/error.h"
+#include "cpu_ref/ray_cylinder.h"
+#include "cpu_ref/ray_sphere.h"
+
+namespace ocular {
+
+namespace {
+
+void embree_error(void*, RTCError code, const char* str) {
+  throw DeviceError(std::string("Embree error ") + std::to_string(int(code)) + ": " + (str ? str : ""));
+}
+
+// An intersect context that also carries the ray in double precision (local frame), so
+// user geometry intersects exactly what the caller asked, not its float rounding.
+struct DoubleRayContext {
+  RTCIntersectContext base;
+  Vec3d org;  // local frame
+  Vec3d dir;
+};
+
+void set_float_ray(RTCRay* r, const Vec3d& org, const Vec3d& dir, double tmin, double tmax) {
+  r->org_x = float(org.x); r->org_y = float(org.y); r->org_z = float(org.z);
+  r->dir_x = float(dir.x); r->dir_y = float(dir.y); r->dir_z = float(dir.z);
+  r->tnear = float(std::max(0.0, tmin));
+  r->tfar = std::isfinite(tmax) ? float(tmax) : std::numeric_limits<float>::infinity();
+  r->time = 0;
+  r->mask = 0xFFFFFFFFu;
+  r->id = 0;
+  r->flags = 0;
+}
+
+}  // namespace
+
+EmbreeDevice::EmbreeDevice() {
+  device_ = rtcNewDevice(nullptr);
+  if (!device_) throw DeviceError("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+  rtcSetDeviceErrorFunction(device_, embree_error, nullptr);
+}
+
+EmbreeDevice::~EmbreeDevice() {
+  if (device_) rtcReleaseDevice(device_);
+}
+
+EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geometry) {
+  auto t0 = std::chrono::steady_clock::now();
+  Bounds3d b = geometry.bounds();
+  shift_ = b.empty() ? Vec3d{0, 0, 0} : b.center();
+  if (!b.empty()) {
+    Vec3d e = b.extent();
+    extent_ = std::max({1.0, e.x, e.y, e.z});
+  }
+  scene_ = rtcNewScene(device.get());
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+
+  if (!geometry.spheres.empty()) {
+    const size_t n = geometry.spheres.size();
+    spheres_.reserve(n); sphere_color_.reserve(n); sphere_id_.reserve(n);
+    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                                          4 * sizeof(float), n));
+    for (size_t i = 0; i < n; ++i) {
+      const SpherePrim& s = geometry.spheres[i];
+      LocalSphere ls{s.center - shift_, s.radius};
+      spheres_.push_back(ls);
+      sphere_color_.push_back(s.color);
+      sphere_id_.push_back(s.atom_id);
+      // Pad the float radius by a few ulps so float traversal never culls a hit that
+      // the exact double-precision test would report.
+      v[4 * i + 0] = float(ls.c.x); v[4 * i + 1] = float(ls.c.y); v[4 * i + 2] = float(ls.c.z);
+      v[4 * i + 3] = float(ls.r * (1 + 1e-6) + 1e-6 * std::max({std::fabs(ls.c.x), std::fabs(ls.c.y), std::fabs(ls.c.z)}));
+    }
+    rtcCommitGeometry(g);
+    sphere_geom_ = rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+  }
+  if (!geometry.cylinders.empty()) {
+    const size_t n = geometry.cylinders.size();
+    cylinders_.reserve(n); cylinder_color_.reserve(n); cylinder_id_.reserve(n);
+    for (const CylinderPrim& c : geometry.cylinders) {
+      cylinders_.push_back({c.p0 - shift_, c.p1 - shift_, c.radius, c.cap0, c.cap1});
+      cylinder_color_.push_back(c.color);
+      cylinder_id_.push_back(c.atom_id);
+    }
+    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, unsigned(n));
+    rtcSetGeometryUserData(g, this);
+    rtcSetGeometryBoundsFunction(g, cylinder_bounds_cb, this);
+    rtcSetGeometryIntersectFunction(g, cylinder_intersect_cb);
+    rtcSetGeometryOccludedFunction(g, cylinder_occluded_cb);
+    rtcCommitGeometry(g);
+    cylinder_geom_ = rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+  }
+  rtcCommitScene(scene_);
+  build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+EmbreeScene::~EmbreeScene() {
+  if (scene_) rtcReleaseScene(scene_);
+}
+
+double EmbreeScene::ray_epsilon(const Vec3d& p) const {
+  Vec3d l = p - shift_;
+  double m = std::max({std::fabs(l.x), std::fabs(l.y), std::fabs(l.z), 1.0});
+  return 1e-5 * (1.0 + m);
+}
+
+void EmbreeScene::cylinder_bounds_cb(const RTCBoundsFunctionArguments* args) {
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  const LocalCylinder& c = self->cylinders_[args->primID];
+  Bounds3d b = cylinder_bounds(c.p0, c.p1, c.r);
+  // Round outwards so the float box contains the double one.
+  auto down = [](double x) { return std::nextafter(float(x), -std::numeric_limits<float>::infinity()); };
+  auto up = [](double x) { return std::nextafter(float(x), std::numeric_limits<float>::infinity()); };
+  args->bounds_o->lower_x = down(b.lo.x); args->bounds_o->lower_y = down(b.lo.y); args->bounds_o->lower_z = down(b.lo.z);
+  args->bounds_o->upper_x = up(b.hi.x); args->bounds_o->upper_y = up(b.hi.y); args->bounds_o->upper_z = up(b.hi.z);
+}
+
+void EmbreeScene::cylinder_intersect_cb(const RTCIntersectFunctionNArguments* args) {
+  if (!args->valid[0]) return;
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  const auto* ctx = reinterpret_cast<const DoubleRayContext*>(args->context);
+  RTCRayHit* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);  // N == 1: rtcIntersect1 only
+  const LocalCylinder& c = self->cylinders_[args->primID];
+  CylinderHit h;
+  if (!intersect_cylinder(ctx->org, ctx->dir, c.p0, c.p1, c.r, c.cap0, c.cap1, double(rh->ray.tnear),
+                          double(rh->ray.tfar), &h))
+    return;
+  rh->ray.tfar = float(h.t);
+  rh->hit.Ng_x = float(h.normal.x); rh->hit.Ng_y = float(h.normal.y); rh->hit.Ng_z = float(h.normal.z);
+  rh->hit.u = 0; rh->hit.v = 0;
+  rh->hit.primID = args->primID;
+  rh->hit.geomID = args->geomID;
+  rh->hit.instID[0] = args->context->instID[0];
+}
+
+void EmbreeScene::cylinder_occluded_cb(const RTCOccludedFunctionNArguments* args) {
+  if (!args->valid[0]) return;
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  const auto* ctx = reinterpret_cast<const DoubleRayContext*>(args->context);
+  RTCRay* r = reinterpret_cast<RTCRay*>(args->ray);
+  const LocalCylinder& c = self->cylinders_[args->primID];
+  CylinderHit h;
+  if (intersect_cylinder(ctx->org, ctx->dir, c.p0, c.p1, c.r, c.cap0, c.cap1, double(r->tnear), double(r->tfar), &h))
+    r->tfar = -std::numeric_limits<float>::infinity();
+}
+
+bool EmbreeScene::intersect(const Ray& ray, double tmin, double tmax, SurfaceHit* hit) const {
+  DoubleRayContext ctx;
+  rtcInitIntersectContext(&ctx.base);
+  ctx.org = ray.origin - shift_;
+  ctx.dir = ray.dir;
+  RTCRayHit rh;
+  set_float_ray(&rh.ray, ctx.org, ctx.dir, tmin, tmax);
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &ctx.base, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+
+  // Exact recomputation on the winning primitive, in double precision.
+  const unsigned prim = rh.hit.primID;
+  double t = double(rh.ray.tfar);
+  Vec3d n;
+  if (rh.hit.geomID == sphere_geom_) {
+    const LocalSphere& s = spheres_[prim];
+    double te;
+    if (intersect_sphere(ctx.org, ctx.dir, s.c, s.r, tmin, tmax, &te)) t = te;
+    n = normalize(ctx.org + ctx.dir * t - s.c);
+    hit->albedo = sphere_color_[prim];
+    hit->atom_id = sphere_id_[prim];
+  } else {
+    const LocalCylinder& c = cylinders_[prim];
+    CylinderHit h;
+    if (intersect_cylinder(ctx.org, ctx.dir, c.p0, c.p1, c.r, c.cap0, c.cap1, tmin, tmax, &h)) {
+      t = h.t;
+      n = h.normal;
+    } else {
+      n = normalize(Vec3d{rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z});
+    }
+    hit->albedo = cylinder_color_[prim];
+    hit->atom_id = cylinder_id_[prim];
+  }
+  if (dot(n, ray.dir) > 0) n = -n;  // face the viewer (hits from inside, inner walls)
+  hit->t = t;
+  hit->position = ray.origin + ray.dir * t;
+  hit->normal = n;
+  return true;
+}
+
+bool EmbreeScene::occluded(const Vec3d& origin, const Vec3d& dir, double tmin, double tmax) const {
+  DoubleRayContext ctx;
+  rtcInitIntersectContext(&ctx.base);
+  ctx.org = origin - shift_;
+  ctx.dir = dir;
+  RTCRay r;
+  set_float_ray(&r, ctx.org, ctx.dir, tmin, tmax);
+  rtcOccluded1(scene_, &ctx.base, &r);
+  return r.tfar < 0;
+}
+
+}  // namespace ocular

@@ -8,7 +8,7 @@ PKGS=(
   libopenvdb-dev libboost-iostreams-dev
   libopenimageio-dev openimageio-tools libopenexr-dev
   gemmi-dev tao-pegtl-dev zlib1g-dev
-  nlohmann-json3-dev
+  nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libegl-dev libopengl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
@@ -23,5 +23,3 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-# OpenImageIO's CMake target lists /usr/include/opencv4 without depending on OpenCV.
-mkdir -p /usr/include/opencv4

@@ -1,0 +1,29 @@
+// True Monte-Carlo ambient occlusion: the cosine-weighted fraction of the hemisphere
+// above a surface point that is not occluded within a maximum distance,
+//   AO(p, n) = (1/pi) * integral over the hemisphere of V(p, w, d_max) cos(theta) dw,
+// estimated with cosine-weighted (importance-sampled) directions, so each sample is a
+// visibility test (0 or 1) and the estimate's standard error comes from the sample
+// variance.
+#pragma once
+#include <cstdint>
+
+#include "cpu_ref/embree_scene.h"
+
+namespace ocular {
+
+struct AoEstimate {
+  double mean = 1;
+  double std_error = 0;  // standard error of the mean (sample standard deviation / sqrt(n))
+  uint32_t samples = 0;
+};
+
+// One visibility sample: is direction number `sample_index` (of the low-discrepancy
+// stream `stream`) from p unoccluded within max_distance_A? Returns 1 or 0.
+double ao_visibility_sample(const EmbreeScene& scene, const Vec3d& p, const Vec3d& n, double max_distance_A,
+                            uint64_t seed, uint64_t stream, uint32_t sample_index, uint32_t dim_pair);
+
+// `samples` visibility samples at (p, n).
+AoEstimate estimate_ao(const EmbreeScene& scene, const Vec3d& p, const Vec3d& n, uint32_t samples,
+                       double max_distance_A, uint64_t seed, uint64_t stream);
+
+}  // namespace ocular

@@ -1,0 +1,78 @@
+// The reference backend's lowering of SceneGeometry into Embree 3: the one place where
+// primitives become Embree geometry. Spheres use Embree's native sphere primitive for
+// traversal; cylinders are user geometry with an exact double-precision intersector.
+// Every reported hit is recomputed in double precision on the winning primitive, so t,
+// the position and the normal are exact (to double rounding), not Embree's float.
+// Geometry is stored relative to the center of its bounds (camera-relative numerics):
+// a molecule 1e5 A from the origin renders like one at the origin.
+#pragma once
+#include <embree3/rtcore.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "common/camera.h"
+#include "common/geometry.h"
+
+namespace ocular {
+
+// RAII Embree device; Embree errors become DeviceError.
+class EmbreeDevice {
+ public:
+  EmbreeDevice();
+  ~EmbreeDevice();
+  EmbreeDevice(const EmbreeDevice&) = delete;
+  EmbreeDevice& operator=(const EmbreeDevice&) = delete;
+  RTCDevice get() const { return device_; }
+
+ private:
+  RTCDevice device_ = nullptr;
+};
+
+struct SurfaceHit {
+  double t = 0;            // distance along the (unit) ray direction
+  Vec3d position;          // world space
+  Vec3d normal;            // unit, world space, facing the ray origin (dot(normal, dir) <= 0)
+  Rgb albedo;
+  int32_t atom_id = -1;
+};
+
+class EmbreeScene {
+ public:
+  EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geometry);
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  // Nearest hit of the ray in (tmin, tmax); false when nothing is hit.
+  bool intersect(const Ray& ray, double tmin, double tmax, SurfaceHit* hit) const;
+  // True when anything lies on the segment origin + t*dir, t in (tmin, tmax).
+  bool occluded(const Vec3d& origin, const Vec3d& dir, double tmin, double tmax) const;
+
+  // Offset for secondary rays leaving a surface point at `p`: large enough to clear
+  // float traversal error, tiny against atomic sizes (scaled to the local magnitude).
+  double ray_epsilon(const Vec3d& p) const;
+
+  double build_seconds() const { return build_seconds_; }
+  const Vec3d& origin_shift() const { return shift_; }
+  size_t primitive_count() const { return spheres_.size() + cylinders_.size(); }
+
+ private:
+  struct LocalSphere { Vec3d c; double r; };
+  struct LocalCylinder { Vec3d p0, p1; double r; bool cap0, cap1; };
+  static void cylinder_bounds_cb(const struct RTCBoundsFunctionArguments* args);
+  static void cylinder_intersect_cb(const struct RTCIntersectFunctionNArguments* args);
+  static void cylinder_occluded_cb(const struct RTCOccludedFunctionNArguments* args);
+
+  RTCScene scene_ = nullptr;
+  unsigned sphere_geom_ = RTC_INVALID_GEOMETRY_ID, cylinder_geom_ = RTC_INVALID_GEOMETRY_ID;
+  Vec3d shift_;
+  double extent_ = 1;
+  std::vector<LocalSphere> spheres_;
+  std::vector<LocalCylinder> cylinders_;
+  std::vector<Rgb> sphere_color_, cylinder_color_;
+  std::vector<int32_t> sphere_id_, cylinder_id_;
+  double build_seconds_ = 0;
+};
+
+}  // namespace ocular

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Set-up command 2: install the Debian packages, build everything, run the whole test
+# suite; then rebuild the tests with AddressSanitizer + UndefinedBehaviorSanitizer and
+# run the fast tests again under them.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+jobs="$(nproc)"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$jobs"
+ctest --test-dir build --output-on-failure -j"$jobs"
+if [ "${OCULAR_SKIP_SANITIZER:-0}" != "1" ]; then
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOCULAR_SANITIZE=ON -DOCULAR_BUILD_BENCH=OFF
+  cmake --build build-asan -j"$jobs"
+  # Embree and TBB are not instrumented; leak checks would report their allocators.
+  ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -L fast
+fi
