@@ -29,6 +29,7 @@
 // behind); `*_rmse_smooth` excludes those pixels too (|dz| to a neighbour > 0.5 A), to
 // show how much of the RMSE that footprint effect accounts for.
 #include <embree3/rtcore.h>
+#include <xmmintrin.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <tbb/blocked_range2d.h>
@@ -575,11 +576,16 @@ struct RayBuf {
   size_t size() const { return od.size(); }
 };
 
+struct Timing {
+  double wall = 0, cpu = 0;  // seconds; cpu: all threads of this process
+};
+
 template <typename F>
-double timed_parallel(size_t n, size_t grain, F&& f) {
+Timing timed_parallel(size_t n, size_t grain, F&& f) {
   auto t0 = Clock::now();
+  const double c0 = process_cpu_s();
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, grain), [&](const tbb::blocked_range<size_t>& r) { f(r); });
-  return seconds_since(t0);
+  return Timing{seconds_since(t0), process_cpu_s() - c0};
 }
 
 // The renderer's progressive loop (reference_renderer.cpp, the spp passes without
@@ -716,7 +722,7 @@ json breakdown(const Options& opt, const std::string& name, const EmbreeDevice& 
   auto total = [&] { return cnt.combine(std::plus<uint64_t>()); };
 
   // 1. Ocular's EmbreeScene::intersect / occluded (float traversal + double re-intersection).
-  double t_oc_int = timed_parallel(prim.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
+  Timing t_oc_int = timed_parallel(prim.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
     uint64_t h = 0;
     for (size_t k = r.begin(); k < r.end(); ++k) {
       SurfaceHit sh;
@@ -726,7 +732,7 @@ json breakdown(const Options& opt, const std::string& name, const EmbreeDevice& 
   });
   const uint64_t prim_hits = total();
   reset();
-  double t_oc_occ = timed_parallel(ao.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
+  Timing t_oc_occ = timed_parallel(ao.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
     uint64_t h = 0;
     for (size_t k = r.begin(); k < r.end(); ++k) h += scene.occluded(ao.od[k], ao.dd[k], 0.0, kInf);
     cnt.local() += h;
@@ -741,7 +747,7 @@ json breakdown(const Options& opt, const std::string& name, const EmbreeDevice& 
     ray.tnear = 0; ray.tfar = std::numeric_limits<float>::infinity();
     ray.time = 0; ray.mask = 0xFFFFFFFFu; ray.id = 0; ray.flags = 0;
   };
-  double t_raw_int1 = timed_parallel(prim.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
+  Timing t_raw_int1 = timed_parallel(prim.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     for (size_t k = r.begin(); k < r.end(); ++k) {
@@ -752,7 +758,7 @@ json breakdown(const Options& opt, const std::string& name, const EmbreeDevice& 
       rtcIntersect1(raw.scene, &ctx, &rh);
     }
   });
-  double t_raw_occ1 = timed_parallel(ao.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
+  Timing t_raw_occ1 = timed_parallel(ao.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     for (size_t k = r.begin(); k < r.end(); ++k) {
@@ -764,7 +770,7 @@ json breakdown(const Options& opt, const std::string& name, const EmbreeDevice& 
 
   // 2b. The same without RTC_SCENE_FLAG_ROBUST (Ocular sets it).
   RawEmbree raw_nr(device, g, false);
-  double t_raw_int1_nr = timed_parallel(prim.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
+  Timing t_raw_int1_nr = timed_parallel(prim.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     for (size_t k = r.begin(); k < r.end(); ++k) {
@@ -775,7 +781,7 @@ json breakdown(const Options& opt, const std::string& name, const EmbreeDevice& 
       rtcIntersect1(raw_nr.scene, &ctx, &rh);
     }
   });
-  double t_raw_occ1_nr = timed_parallel(ao.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
+  Timing t_raw_occ1_nr = timed_parallel(ao.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     for (size_t k = r.begin(); k < r.end(); ++k) {
@@ -783,6 +789,39 @@ json breakdown(const Options& opt, const std::string& name, const EmbreeDevice& 
       set1(ray, &ao.o[3 * k], &ao.d[3 * k]);
       rtcOccluded1(raw_nr.scene, &ctx, &ray);
     }
+  });
+
+  // 2c. The same with flush-to-zero / denormals-are-zero set in the worker threads
+  // (Embree warns when they are off, as they are in Ocular's threads).
+  auto with_ftz = [](auto&& body) {
+    const unsigned saved = _mm_getcsr();
+    _mm_setcsr(saved | 0x8040u);  // FTZ (bit 15) | DAZ (bit 6)
+    body();
+    _mm_setcsr(saved);
+  };
+  Timing t_raw_int1_ftz = timed_parallel(prim.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
+    with_ftz([&] {
+      RTCIntersectContext ctx;
+      rtcInitIntersectContext(&ctx);
+      for (size_t k = r.begin(); k < r.end(); ++k) {
+        RTCRayHit rh;
+        set1(rh.ray, &prim.o[3 * k], &prim.d[3 * k]);
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(raw.scene, &ctx, &rh);
+      }
+    });
+  });
+  Timing t_raw_occ1_ftz = timed_parallel(ao.size(), 1024, [&](const tbb::blocked_range<size_t>& r) {
+    with_ftz([&] {
+      RTCIntersectContext ctx;
+      rtcInitIntersectContext(&ctx);
+      for (size_t k = r.begin(); k < r.end(); ++k) {
+        RTCRay ray;
+        set1(ray, &ao.o[3 * k], &ao.d[3 * k]);
+        rtcOccluded1(raw.scene, &ctx, &ray);
+      }
+    });
   });
 
   // 3. Raw 8-wide packets of consecutive rays (rtcIntersect8 / rtcOccluded8).
@@ -797,7 +836,7 @@ json breakdown(const Options& opt, const std::string& name, const EmbreeDevice& 
     }
   };
   const size_t np8 = (prim.size() + 7) / 8, na8 = (ao.size() + 7) / 8;
-  double t_raw_int8 = timed_parallel(np8, 128, [&](const tbb::blocked_range<size_t>& r) {
+  Timing t_raw_int8 = timed_parallel(np8, 128, [&](const tbb::blocked_range<size_t>& r) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     alignas(32) RTCRayHit8 rh;
@@ -809,7 +848,7 @@ json breakdown(const Options& opt, const std::string& name, const EmbreeDevice& 
       rtcIntersect8(valid, raw.scene, &ctx, &rh);
     }
   });
-  double t_raw_occ8 = timed_parallel(na8, 128, [&](const tbb::blocked_range<size_t>& r) {
+  Timing t_raw_occ8 = timed_parallel(na8, 128, [&](const tbb::blocked_range<size_t>& r) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     alignas(32) RTCRay8 ray;
@@ -820,7 +859,48 @@ json breakdown(const Options& opt, const std::string& name, const EmbreeDevice& 
       rtcOccluded8(valid, raw.scene, &ctx, &ray);
     }
   });
+  // 3b. 16-wide packets (AVX-512 on this CPU).
+  auto fill16 = [](RTCRay16& rr, const RayBuf& b, size_t k0, size_t n, int* valid) {
+    for (size_t l = 0; l < 16; ++l) {
+      valid[l] = l < n ? -1 : 0;
+      size_t k = k0 + std::min(l, n - 1);
+      rr.org_x[l] = b.o[3 * k]; rr.org_y[l] = b.o[3 * k + 1]; rr.org_z[l] = b.o[3 * k + 2];
+      rr.dir_x[l] = b.d[3 * k]; rr.dir_y[l] = b.d[3 * k + 1]; rr.dir_z[l] = b.d[3 * k + 2];
+      rr.tnear[l] = 0; rr.tfar[l] = std::numeric_limits<float>::infinity();
+      rr.time[l] = 0; rr.mask[l] = 0xFFFFFFFFu; rr.id[l] = 0; rr.flags[l] = 0;
+    }
+  };
+  const size_t np16 = (prim.size() + 15) / 16, na16 = (ao.size() + 15) / 16;
+  Timing t_raw_int16 = timed_parallel(np16, 64, [&](const tbb::blocked_range<size_t>& r) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    alignas(64) RTCRayHit16 rh;
+    alignas(64) int valid[16];
+    for (size_t q = r.begin(); q < r.end(); ++q) {
+      const size_t k0 = 16 * q;
+      fill16(rh.ray, prim, k0, std::min<size_t>(16, prim.size() - k0), valid);
+      for (int l = 0; l < 16; ++l) { rh.hit.geomID[l] = RTC_INVALID_GEOMETRY_ID; rh.hit.instID[0][l] = RTC_INVALID_GEOMETRY_ID; }
+      rtcIntersect16(valid, raw.scene, &ctx, &rh);
+    }
+  });
+  Timing t_raw_occ16 = timed_parallel(na16, 64, [&](const tbb::blocked_range<size_t>& r) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    alignas(64) RTCRay16 ray;
+    alignas(64) int valid[16];
+    for (size_t q = r.begin(); q < r.end(); ++q) {
+      const size_t k0 = 16 * q;
+      fill16(ray, ao, k0, std::min<size_t>(16, ao.size() - k0), valid);
+      rtcOccluded16(valid, raw.scene, &ctx, &ray);
+    }
+  });
+  // Throughput per second of wall time (what a user waits) and per CPU-second of this
+  // process (robust to other processes' load on a shared machine).
   auto mrays = [](size_t n, double s) { return r6(s > 0 ? double(n) / s / 1e6 : kNaN); };
+  auto put = [&](json& o, const std::string& key, size_t n, const Timing& t) {
+    o[key + "_Mrays_s"] = mrays(n, t.wall);
+    o[key + "_Mrays_per_cpu_s"] = mrays(n, t.cpu);
+  };
   json j;
   j["bench"] = "ref_breakdown";
   j["structure"] = name;
@@ -832,14 +912,18 @@ json breakdown(const Options& opt, const std::string& name, const EmbreeDevice& 
   j["primary_hit_fraction"] = r6(double(prim_hits) / std::max<size_t>(1, prim.size()));
   j["ao_rays"] = ao.size();
   j["ao_blocked_fraction"] = r6(double(ao_blocked) / std::max<size_t>(1, ao.size()));
-  j["ocular_intersect_Mrays_s"] = mrays(prim.size(), t_oc_int);
-  j["ocular_occluded_Mrays_s"] = mrays(ao.size(), t_oc_occ);
-  j["raw_intersect1_Mrays_s"] = mrays(prim.size(), t_raw_int1);
-  j["raw_occluded1_Mrays_s"] = mrays(ao.size(), t_raw_occ1);
-  j["raw_intersect8_Mrays_s"] = mrays(prim.size(), t_raw_int8);
-  j["raw_occluded8_Mrays_s"] = mrays(ao.size(), t_raw_occ8);
-  j["raw_nonrobust_occluded1_Mrays_s"] = mrays(ao.size(), t_raw_occ1_nr);
-  j["raw_nonrobust_intersect1_Mrays_s"] = mrays(prim.size(), t_raw_int1_nr);
+  put(j, "ocular_intersect", prim.size(), t_oc_int);
+  put(j, "ocular_occluded", ao.size(), t_oc_occ);
+  put(j, "raw_intersect1", prim.size(), t_raw_int1);
+  put(j, "raw_occluded1", ao.size(), t_raw_occ1);
+  put(j, "raw_intersect8", prim.size(), t_raw_int8);
+  put(j, "raw_occluded8", ao.size(), t_raw_occ8);
+  put(j, "raw_nonrobust_occluded1", ao.size(), t_raw_occ1_nr);
+  put(j, "raw_nonrobust_intersect1", prim.size(), t_raw_int1_nr);
+  put(j, "raw_ftz_intersect1", prim.size(), t_raw_int1_ftz);
+  put(j, "raw_ftz_occluded1", ao.size(), t_raw_occ1_ftz);
+  put(j, "raw_intersect16", prim.size(), t_raw_int16);
+  put(j, "raw_occluded16", ao.size(), t_raw_occ16);
 
   // Single-thread CPU cost of the per-sample arithmetic, ns a call.
   {
@@ -926,6 +1010,32 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, ", converged reference: every %d-th pixel, %d samples; tachyon: %s\n", opt.ref_stride,
                opt.ref_samples, tachyon_exe.empty() ? "off" : tachyon_exe.c_str());
 
+  {
+    json m;
+    m["bench"] = "meta";
+    char date[32];
+    std::time_t now = std::time(nullptr);
+    std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    m["date_utc"] = date;
+    std::string cpu;
+    std::ifstream ci("/proc/cpuinfo");
+    for (std::string line; std::getline(ci, line);)
+      if (line.rfind("model name", 0) == 0) { cpu = line.substr(line.find(':') + 2); break; }
+    m["cpu"] = cpu;
+    m["hardware_threads"] = std::thread::hardware_concurrency();
+    m["threads"] = opt.threads;
+    m["width"] = opt.width;
+    m["height"] = opt.height;
+    m["spp"] = opt.spp;
+    m["structures"] = opt.structures;
+    m["ref_stride"] = opt.ref_stride;
+    m["ref_samples"] = opt.ref_samples;
+    m["tachyon"] = tachyon_exe.empty() ? json(nullptr) : json(tachyon_exe);
+    m["embree"] = std::to_string(RTC_VERSION_MAJOR) + "." + std::to_string(RTC_VERSION_MINOR) + "." +
+                  std::to_string(RTC_VERSION_PATCH);
+    m["loadavg_1m"] = loadavg_1m();
+    emit(m);
+  }
   int failures = 0;
   try {
     EmbreeDevice device;
@@ -1025,6 +1135,7 @@ int main(int argc, char** argv) {
         j["seconds"] = r6(render_s);
         j["rays_per_second"] = r6(double(st.primary_rays + st.ao_rays) / render_s);
         j["cpu_s"] = r6(render_cpu_s);
+        j["rays_per_cpu_s"] = r6(double(st.primary_rays + st.ao_rays) / std::max(1e-9, render_cpu_s));
         j["primary_rays"] = st.primary_rays;
         j["ao_rays"] = st.ao_rays;
         j["bvh_build_s"] = r6(bvh_s);
@@ -1086,6 +1197,7 @@ int main(int argc, char** argv) {
         const double trays = double(opt.width + 1) * (opt.height + 1) + double(tach_cov) * spp;
         jt["rays_approx"] = uint64_t(trays);
         jt["rays_per_second"] = r6(t.run.render_s > 0 ? trays / t.run.render_s : kNaN);
+        jt["rays_per_cpu_s"] = r6(t.run.cpu_s > 0 ? trays / t.run.cpu_s : kNaN);
         jt["ao_rmse_vs_converged"] = r6(te.rmse);
         jt["ao_rmse_vs_converged_smooth"] = r6(tes.rmse);
         jt["tachyon_ao_bias"] = r6(te.bias);

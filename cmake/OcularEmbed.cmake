@@ -10,3 +10,25 @@ function(ocular_embed out_cpp symbol file)
     COMMENT "Embedding ${file}"
     VERBATIM)
 endfunction()
+
+# ocular_embed_sources(<out_cpp> <namespace> <function> <base_dir> <files...>): embeds
+# kernel/shader sources (paths relative to base_dir) with their #include "..." lines
+# resolved at build time; see cmake/embed_sources.cmake for the generated API.
+set(OCULAR_EMBED_SOURCES_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/embed_sources.cmake)
+function(ocular_embed_sources out_cpp ns fn base)
+  set(files ${ARGN})
+  set(deps "")
+  foreach(f ${files})
+    list(APPEND deps ${base}/${f})
+  endforeach()
+  # Included files are dependencies too: depend on every file in the folder.
+  file(GLOB_RECURSE all_in_base CONFIGURE_DEPENDS ${base}/*)
+  string(REPLACE ";" "\\;" files_arg "${files}")
+  add_custom_command(
+    OUTPUT ${out_cpp}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${out_cpp} -DNAMESPACE=${ns} -DFUNCTION=${fn} -DBASE=${base}
+            "-DFILES=${files_arg}" -P ${OCULAR_EMBED_SOURCES_SCRIPT}
+    DEPENDS ${deps} ${all_in_base} ${OCULAR_EMBED_SOURCES_SCRIPT}
+    COMMENT "Embedding sources from ${base}"
+    VERBATIM)
+endfunction()

@@ -61,3 +61,34 @@ bool parse_color_scheme(const std::string& s, ColorScheme* out) {
 }
 
 }  // namespace ocular
+
+namespace ocular {
+
+namespace {
+struct AoName {
+  AoMethod method;
+  const char* name;
+};
+constexpr AoName AO_NAMES[] = {{AoMethod::Ray, "ray"},
+                               {AoMethod::Object, "object"},
+                               {AoMethod::Screen, "screen"},
+                               {AoMethod::Darkening, "darkening"},
+                               {AoMethod::None, "none"}};
+}  // namespace
+
+const char* to_string(AoMethod m) {
+  for (const auto& a : AO_NAMES)
+    if (a.method == m) return a.name;
+  return "unknown";
+}
+
+bool parse_ao_method(const std::string& s, AoMethod* out) {
+  for (const auto& a : AO_NAMES)
+    if (s == a.name) {
+      if (out) *out = a.method;
+      return true;
+    }
+  return false;
+}
+
+}  // namespace ocular

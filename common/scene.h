@@ -19,7 +19,13 @@ enum class ReprType { Spacefill, Sas, Sticks, BallAndStick };
 enum class ColorScheme { Element, Chain, ResidueIndex, BFactor, Uniform };
 enum class Projection { Perspective, Orthographic };
 enum class LightSpace { Camera, World };
-enum class AoMethod { Ray, None };  // the reference computes true ray-traced AO
+// Ambient occlusion: `ray` is the reference's true Monte-Carlo AO; `object`, `screen`
+// and `darkening` are the real-time approximations (object-space AO from a density
+// volume, Grottel et al. 2012; screen-space AO, Kajalin 2009; depth darkening, Luft et
+// al. 2006); `none` means AO = 1. The reference renders `ray` for every method but none.
+enum class AoMethod { Ray, Object, Screen, Darkening, None };
+const char* to_string(AoMethod m);
+bool parse_ao_method(const std::string& s, AoMethod* out);
 
 // Names used in JSON and on the command line ("spacefill", "sas", "sticks",
 // "ball-and-stick"; "element", "chain", "residue", "bfactor", "uniform").
@@ -86,7 +92,21 @@ struct ImageSpec {
 
 struct AoSpec {
   AoMethod method = AoMethod::Ray;
-  double max_distance_A = std::numeric_limits<double>::infinity();  // occlusion range
+  double max_distance_A = std::numeric_limits<double>::infinity();  // occlusion range (ray)
+  // object: density volume with `volume_resolution` voxels along the longest axis of
+  // the primitives' bounds; AO = clamp(1 - density_scale_g * density(p + lambda n), 0, 1)
+  // with lambda half a voxel and density the filled volume fraction.
+  int volume_resolution = 32;
+  double density_scale_g = 1.0;
+  // screen: hemisphere samples within ssao_radius_A of each pixel's position, compared
+  // with the depth buffer, then a blur of ssao_blur_px pixels.
+  int ssao_samples = 16;
+  double ssao_radius_A = 4.0;
+  int ssao_blur_px = 2;
+  // darkening: AO = clamp(1 - darkening_strength * max(0, D - G_sigma * D), 0, 1) with D
+  // the linear depth in A and G_sigma a Gaussian blur of sigma darkening_sigma_px.
+  double darkening_strength = 0.25;
+  double darkening_sigma_px = 8.0;
 };
 
 struct RenderSpec {

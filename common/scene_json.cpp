@@ -260,10 +260,20 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
     if (auto k = opt(*c, "background")) s.image.background = get_color(*k);
   }
   if (auto c = opt(n, "ao")) {
-    check_keys(*c, {"method", "max_distance_A"});
-    if (auto k = opt(*c, "method"))
-      s.ao.method = get_choice(*k, {"ray", "none"}, "AO method") == 0 ? AoMethod::Ray : AoMethod::None;
+    check_keys(*c, {"method", "max_distance_A", "volume_resolution", "density_scale_g", "ssao_samples",
+                    "ssao_radius_A", "ssao_blur_px", "darkening_strength", "darkening_sigma_px"});
+    if (auto k = opt(*c, "method")) {
+      static const std::vector<std::string> names = {"ray", "object", "screen", "darkening", "none"};
+      parse_ao_method(names[get_choice(*k, names, "AO method")], &s.ao.method);
+    }
     if (auto k = opt(*c, "max_distance_A"); k && !k->j.is_null()) s.ao.max_distance_A = get_positive(*k);
+    if (auto k = opt(*c, "volume_resolution")) s.ao.volume_resolution = int(get_integer(*k, 1, 1024));
+    if (auto k = opt(*c, "density_scale_g")) s.ao.density_scale_g = get_at_least(*k, 0);
+    if (auto k = opt(*c, "ssao_samples")) s.ao.ssao_samples = int(get_integer(*k, 1, 1024));
+    if (auto k = opt(*c, "ssao_radius_A")) s.ao.ssao_radius_A = get_positive(*k);
+    if (auto k = opt(*c, "ssao_blur_px")) s.ao.ssao_blur_px = int(get_integer(*k, 0, 64));
+    if (auto k = opt(*c, "darkening_strength")) s.ao.darkening_strength = get_at_least(*k, 0);
+    if (auto k = opt(*c, "darkening_sigma_px")) s.ao.darkening_sigma_px = get_positive(*k);
   }
   if (auto c = opt(n, "render")) {
     check_keys(*c, {"spp", "target_error", "time_budget_s", "seed"});
@@ -331,8 +341,15 @@ std::string scene_to_json(const Scene& s) {
   j["image"] = {
       {"width", s.image.width}, {"height", s.image.height}, {"background", to_hex(s.image.background)}};
   j["ao"] = {
-      {"method", s.ao.method == AoMethod::Ray ? "ray" : "none"},
-      {"max_distance_A", std::isfinite(s.ao.max_distance_A) ? Json(s.ao.max_distance_A) : Json(nullptr)}};
+      {"method", to_string(s.ao.method)},
+      {"max_distance_A", std::isfinite(s.ao.max_distance_A) ? Json(s.ao.max_distance_A) : Json(nullptr)},
+      {"volume_resolution", s.ao.volume_resolution},
+      {"density_scale_g", s.ao.density_scale_g},
+      {"ssao_samples", s.ao.ssao_samples},
+      {"ssao_radius_A", s.ao.ssao_radius_A},
+      {"ssao_blur_px", s.ao.ssao_blur_px},
+      {"darkening_strength", s.ao.darkening_strength},
+      {"darkening_sigma_px", s.ao.darkening_sigma_px}};
   j["render"] = {{"spp", s.render.spp},
                  {"target_error", s.render.target_error},
                  {"time_budget_s", s.render.time_budget_s},

@@ -69,9 +69,9 @@ std::string reshape_gemmi_message(const std::string& name, const std::string& ra
 
 // ---- reading bytes ----
 
-bool has_gzip_magic(const std::string& b) {
-  return b.size() >= 2 && static_cast<unsigned char>(b[0]) == 0x1f &&
-         static_cast<unsigned char>(b[1]) == 0x8b;
+bool has_magic(const std::string& b, unsigned char m0, unsigned char m1) {
+  return b.size() >= 2 && static_cast<unsigned char>(b[0]) == m0 &&
+         static_cast<unsigned char>(b[1]) == m1;
 }
 
 bool ends_with_ci(const std::string& s, const std::string& suffix) {
@@ -86,6 +86,7 @@ bool ends_with_ci(const std::string& s, const std::string& suffix) {
 // rather than with gemmi::MaybeGzipped, which picks by file name only and guesses the
 // output size from the trailer (refusing ratios above 100x).
 std::string gunzip(const std::string& in, const std::string& name) {
+  if (in.size() > 0xffffffffu) fail(name, "gzip file too large (over 4 GiB compressed)");
   z_stream zs{};
   if (inflateInit2(&zs, 16 + MAX_WBITS) != Z_OK) fail(name, "cannot initialise zlib");
   std::string out;
@@ -93,11 +94,10 @@ std::string gunzip(const std::string& in, const std::string& name) {
   zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
   zs.avail_in = static_cast<uInt>(in.size());
   char buf[1 << 16];
-  int ret = Z_OK;
   for (;;) {
     zs.next_out = reinterpret_cast<Bytef*>(buf);
     zs.avail_out = sizeof(buf);
-    ret = inflate(&zs, Z_NO_FLUSH);
+    int ret = inflate(&zs, Z_NO_FLUSH);
     out.append(buf, sizeof(buf) - zs.avail_out);
     if (ret == Z_STREAM_END) {
       if (zs.avail_in == 0) break;
@@ -131,9 +131,8 @@ std::string read_file_text(const std::string& path) {
   ss << in.rdbuf();
   if (in.bad()) fail(path, "read error");
   std::string bytes = ss.str();
-  if (has_gzip_magic(bytes)) return gunzip(bytes, path);
-  if (bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
-      static_cast<unsigned char>(bytes[1]) == 0x9d)
+  if (has_magic(bytes, 0x1f, 0x8b)) return gunzip(bytes, path);
+  if (has_magic(bytes, 0x1f, 0x9d))
     fail(path, "Unix compress (.Z) data is not supported: decompress it first (gzip -dc)");
   if (bytes.rfind("BZh", 0) == 0 || bytes.rfind("\xfd" "7zXZ", 0) == 0)
     fail(path, "bzip2/xz data is not supported: decompress it first (or use gzip)");
@@ -151,6 +150,19 @@ bool starts_with_ci(const char* p, const char* end, const char* word) {
   for (; *word; ++word, ++p)
     if (p >= end || std::toupper(static_cast<unsigned char>(*p)) != *word) return false;
   return true;
+}
+
+// Calls fn(line_number, line, length without "\r\n") for each line until fn returns false.
+template <typename Fn>
+void for_each_line(const std::string& text, Fn&& fn) {
+  int line_no = 0;
+  for (const char *q = text.data(), *end = q + text.size(); q < end;) {
+    const char* e = std::find(q, end, '\n');
+    size_t len = size_t(e - q);
+    if (len && q[len - 1] == '\r') --len;
+    if (!fn(++line_no, q, len)) return;
+    q = e + 1;
+  }
 }
 
 bool is_atom_record(const char* line, size_t len) {
@@ -188,12 +200,9 @@ Format detect_format(const std::string& text, bool default_pdb) {
         (p + n == line_end || !std::isalpha(static_cast<unsigned char>(p[n]))))
       return Format::Pdb;
   }
-  for (const char* q = text.data(); q < end;) {
-    const char* e = std::find(q, end, '\n');
-    if (is_atom_record(q, size_t(e - q))) return Format::Pdb;
-    q = e + 1;
-  }
-  return Format::Unknown;
+  bool atoms = false;
+  for_each_line(text, [&](int, const char* q, size_t len) { return !(atoms = is_atom_record(q, len)); });
+  return atoms ? Format::Pdb : Format::Unknown;
 }
 
 // ---- PDB line checks ----
@@ -218,10 +227,7 @@ bool parse_number(const std::string& s, double& v) {
 // letters in 77-78, only digits and blanks in 77-80. Decided by the majority of lines.
 bool is_legacy_pdb(const std::string& text) {
   size_t legacy = 0, modern = 0;
-  for (const char* q = text.data(), *end = q + text.size(); q < end;) {
-    const char* e = std::find(q, end, '\n');
-    size_t len = size_t(e - q);
-    if (len && q[len - 1] == '\r') --len;
+  for_each_line(text, [&](int, const char* q, size_t len) {
     if (is_atom_record(q, len) && len >= 77) {
       const char* c = q + 76;
       if (std::isalpha(static_cast<unsigned char>(c[0])) ||
@@ -236,19 +242,15 @@ bool is_legacy_pdb(const std::string& text) {
         if (digits && only) ++legacy;
       }
     }
-    q = e + 1;
-  }
+    return true;
+  });
   return legacy > modern;
 }
 
 void check_number_field(const std::string& name, int line_no, const char* line, size_t len,
                         size_t col0, size_t width, const char* what, bool required) {
   std::string cols = std::to_string(col0 + 1) + "-" + std::to_string(col0 + width);
-  if (len <= col0) {
-    if (required) fail_line(name, line_no, std::string("missing ") + what + " (columns " + cols + ")");
-    return;
-  }
-  std::string field = trim(line + col0, std::min(width, len - col0));
+  std::string field = len > col0 ? trim(line + col0, std::min(width, len - col0)) : "";
   if (field.empty()) {
     if (required) fail_line(name, line_no, std::string("missing ") + what + " (columns " + cols + ")");
     return;
@@ -265,16 +267,10 @@ void check_number_field(const std::string& name, int line_no, const char* line, 
 
 // Checks every ATOM/HETATM line (up to END) that gemmi would take without complaint.
 void check_pdb_lines(const std::string& text, const std::string& name, size_t max_len) {
-  int line_no = 0;
-  for (const char* q = text.data(), *end = q + text.size(); q < end;) {
-    const char* e = std::find(q, end, '\n');
-    ++line_no;
-    size_t len = size_t(e - q);
-    if (len && q[len - 1] == '\r') --len;
+  for_each_line(text, [&](int line_no, const char* q, size_t len) {
     len = std::min(len, max_len);
-    if (len >= 3 && starts_with_ci(q, q + len, "END") &&
-        (len == 3 || q[3] == ' '))
-      break;  // gemmi stops at END
+    if (len >= 3 && starts_with_ci(q, q + len, "END") && (len == 3 || q[3] == ' '))
+      return false;  // gemmi stops at END
     if (is_atom_record(q, len)) {
       std::string rec = std::toupper(static_cast<unsigned char>(q[0])) == 'A' ? "ATOM" : "HETATM";
       if (len < 54)
@@ -296,8 +292,8 @@ void check_pdb_lines(const std::string& text, const std::string& name, size_t ma
                                        "' (columns 79-80)");
       }
     }
-    q = e + 1;
-  }
+    return true;
+  });
 }
 
 // ---- gemmi -> Structure ----
@@ -472,9 +468,8 @@ void check_atom_site_tags(const gemmi::cif::Block& block, const std::string& nam
 
 Structure parse_text(std::string text, const std::string& name, const LoadOptions& opt,
                      bool default_pdb) {
-  bool blank = std::all_of(text.begin(), text.end(),
-                           [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
-  if (blank) fail(name, "empty file (no atoms)");
+  if (std::all_of(text.begin(), text.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }))
+    fail(name, "empty file (no atoms)");
   if (std::memchr(text.data(), '\0', text.size()))
     fail(name, "unknown format: binary data, not PDB or mmCIF text");
   Format format = detect_format(text, default_pdb);
@@ -508,12 +503,11 @@ Structure parse_text(std::string text, const std::string& name, const LoadOption
     throw InputError(msg);
   }
 
-  size_t n_models = gst.models.size();
-  size_t n_nonempty = 0;
+  const size_t n_models = gst.models.size();
+  bool any_atoms = false;
   for (const gemmi::Model& m : gst.models)
-    for (const gemmi::Chain& ch : m.chains)
-      if (!ch.residues.empty()) { ++n_nonempty; break; }
-  if (n_nonempty == 0) fail(name, "no atoms (no ATOM/HETATM records)");
+    for (const gemmi::Chain& ch : m.chains) any_atoms = any_atoms || !ch.residues.empty();
+  if (!any_atoms) fail(name, "no atoms (no ATOM/HETATM records)");
   if (opt.model < 1 || size_t(opt.model) > n_models)
     fail(name, "model " + std::to_string(opt.model) + " requested, but the file has " +
                    std::to_string(n_models) + (n_models == 1 ? " model" : " models"));

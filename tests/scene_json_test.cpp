@@ -321,7 +321,7 @@ TEST(SceneJson, UnknownNamesListTheValidOnes) {
             "valid: "
             "\"perspective\", \"orthographic\"");
   EXPECT_EQ(error_of(with(R"(, "ao": {"method": "ssao"})")),
-            "scene.json: $.ao.method: unknown AO method \"ssao\"; valid: \"ray\", \"none\"");
+            "scene.json: $.ao.method: unknown AO method \"ssao\"; valid: \"ray\", \"object\", \"screen\", \"darkening\", \"none\"");
   EXPECT_EQ(error_of(with(R"(, "lights": [{"space": "view"}])")),
             "scene.json: $.lights[0].space: unknown light space \"view\"; valid: \"camera\", \"world\"");
   EXPECT_EQ(error_of(with(R"(, "aovs": ["Z", "z"])")),
