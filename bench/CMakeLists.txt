@@ -6,3 +6,15 @@ target_link_libraries(ocular_render_bench PRIVATE ocular_cpu_ref ocular_common e
 # Default structure paths (scenes/structures/...) are tried relative to the working
 # directory first, then to the source tree.
 target_compile_definitions(ocular_render_bench PRIVATE OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The OpenCL AO density volume (gpu/ao_volume_builder.h): JSON lines, see the file's header.
+add_executable(ocular_ao_volume_bench ao_volume_bench.cpp)
+target_link_libraries(ocular_ao_volume_bench PRIVATE ocular_gpu ocular_common nlohmann_json::nlohmann_json)
+target_compile_definitions(ocular_ao_volume_bench PRIVATE OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# CI smoke run (10-20 s on 2 cores; Tachyon's part is skipped when it is not installed).
+if(OCULAR_BUILD_TESTS)
+  add_test(NAME render_bench_quick COMMAND ocular_render_bench --quick --no-breakdown
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(render_bench_quick PROPERTIES LABELS bench TIMEOUT 300)
+endif()

@@ -5,13 +5,14 @@
 // See bench/README.md for the keys and a measured table.
 //
 // Lines:
+//   meta                 date, CPU, options, versions
 //   tachyon_calibration  Tachyon's AO encoding and alignment checked on tiny scenes
 //   ref_converged        the converged AO reference of a structure (see below)
 //   ref_render           one Ocular render (structure x spp)
 //   tachyon_render       one Tachyon render (structure x spp)
 //   ref_vs_tachyon       the comparison of the two (structure x spp)
 //   ref_breakdown        where Ocular's time goes: ray throughput of each part, and of raw
-//                        Embree calls (single rays and 8-wide packets) on the same rays
+//                        Embree calls (single rays, 8/16-wide packets, FTZ, non-robust)
 //
 // The converged reference. Ocular's AO plane is, per pixel, the mean over jittered
 // samples inside the pixel (each: a primary ray at a jittered position and one

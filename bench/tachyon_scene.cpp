@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -109,14 +110,25 @@ TachyonRun run_tachyon(const std::string& exe, const std::string& scene_path, co
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) return run;
   run.started = true;
+  // Poll rather than block: the child's peak RSS must be read from /proc while it runs
+  // (VmHWM of its own address space). Its ru_maxrss is useless here: a child started
+  // with vfork semantics (posix_spawn) or fork inherits this process's high-water mark.
   int status = 0;
   struct rusage ru {};
-  while (wait4(pid, &status, 0, &ru) < 0) {
-    if (errno != EINTR) return run;
+  const std::string status_path = "/proc/" + std::to_string(pid) + "/status";
+  double hwm_kB = 0;
+  for (;;) {
+    pid_t w = wait4(pid, &status, WNOHANG, &ru);
+    if (w == pid) break;
+    if (w < 0 && errno != EINTR) return run;
+    std::ifstream st(status_path);
+    for (std::string line; std::getline(st, line);)
+      if (line.rfind("VmHWM:", 0) == 0) { hwm_kB = std::max(hwm_kB, std::atof(line.c_str() + 6)); break; }
+    usleep(2000);
   }
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.peak_rss_MB = double(ru.ru_maxrss) / 1024.0;
+  run.peak_rss_MB = hwm_kB / 1024.0;
   run.cpu_s = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 
   std::ifstream in(log_path, std::ios::binary);

@@ -43,12 +43,12 @@ void write_tachyon_scene(const std::string& path, const SceneGeometry& geometry,
 struct TachyonRun {
   bool started = false;       // the process could be started
   int exit_code = -1;         // exit status (-1: killed by a signal or not started)
-  double wall_s = 0;          // monotonic wall time of the whole process
+  double wall_s = 0;          // monotonic wall time of the whole process (+ <= 2 ms polling)
   double parse_s = -1;        // Tachyon's own timers (-1: not printed)
   double preprocess_s = -1;
   double render_s = -1;       // "Ray Tracing Time"
   double io_s = -1;
-  double peak_rss_MB = 0;     // child's ru_maxrss
+  double peak_rss_MB = 0;     // child's VmHWM (polled every 2 ms while it runs)
   double cpu_s = 0;           // child's user + system CPU time
   std::string log;            // its stdout + stderr
 };

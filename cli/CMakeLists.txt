@@ -7,4 +7,4 @@ add_executable(ocular
   progress_bar.h
 )
 target_include_directories(ocular PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(ocular PRIVATE ocular_cpu_ref ocular_common CLI11::CLI11)
+target_link_libraries(ocular PRIVATE ocular_cpu_ref ocular_gpu ocular_common CLI11::CLI11)

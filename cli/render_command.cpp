@@ -1,6 +1,6 @@
-// `ocular render [SCENE.json | STRUCTURE] [-o OUT.exr] [--backend ref] [--spp N]
+// `ocular render [SCENE.json | STRUCTURE] [-o OUT.exr] [--backend ref|rt] [--spp N]
 //  [--target-error E] [--time-budget S] [--size WxH] [--seed S] [--threads T]
-//  [--repr R] [--ao ray|none] [--ao-distance A] [--quiet]`
+//  [--repr R] [--ao ray|object|screen|darkening|none] [--ao-distance A] [--stats] [--quiet]`
 #include <tbb/global_control.h>
 
 #include <cmath>
@@ -18,6 +18,7 @@
 #include "common/scene_json.h"
 #include "cpu_ref/embree_scene.h"
 #include "cpu_ref/reference_renderer.h"
+#include "gpu/rt_backend.h"
 
 namespace ocular::cli {
 
@@ -28,6 +29,7 @@ struct RenderArgs {
   std::string output = "ocular.exr";
   std::string backend = "ref";
   std::optional<int> spp;
+  std::optional<int> ao_rays;
   std::optional<double> target_error;
   std::optional<double> time_budget_s;
   std::string size;
@@ -36,6 +38,7 @@ struct RenderArgs {
   std::string repr;
   std::string ao;
   std::string ao_distance;
+  bool stats = false;
   bool quiet = false;
 };
 
@@ -97,13 +100,14 @@ Scene make_scene(const RenderArgs& args) {
     scene.render.time_budget_s = *args.time_budget_s;
     if (!args.spp && *args.time_budget_s > 0) scene.render.spp = 1 << 16;
   }
+  if (args.ao_rays) {
+    if (*args.ao_rays < 1 || *args.ao_rays > 4096) throw InputError("--ao-rays must be between 1 and 4096");
+    scene.render.ao_rays_per_sample = *args.ao_rays;
+  }
   if (args.seed) scene.render.seed = *args.seed;
   if (!args.size.empty()) parse_size(args.size, &scene.image.width, &scene.image.height);
-  if (!args.ao.empty()) {
-    if (args.ao == "ray") scene.ao.method = AoMethod::Ray;
-    else if (args.ao == "none") scene.ao.method = AoMethod::None;
-    else throw InputError("--ao '" + args.ao + "': the reference backend supports 'ray' and 'none'");
-  }
+  if (!args.ao.empty() && !parse_ao_method(args.ao, &scene.ao.method))
+    throw InputError("--ao '" + args.ao + "': expected ray, object, screen, darkening or none");
   if (!args.ao_distance.empty()) {
     if (args.ao_distance == "inf") {
       scene.ao.max_distance_A = HUGE_VAL;
@@ -118,9 +122,27 @@ Scene make_scene(const RenderArgs& args) {
   return scene;
 }
 
+void print_ref_stats(const EmbreeScene& embree, const ReferenceStats& rs) {
+  std::fprintf(stderr,
+               "ocular: stats: backend ref; bvh_build %.4f s; render %.4f s (%d passes, %llu samples, %llu primary "
+               "rays, %llu AO rays, %.2f Mrays/s)\n",
+               embree.build_seconds(), rs.render_seconds, rs.passes, (unsigned long long)rs.samples,
+               (unsigned long long)rs.primary_rays, (unsigned long long)rs.ao_rays,
+               rs.render_seconds > 0 ? (rs.primary_rays + rs.ao_rays) / rs.render_seconds * 1e-6 : 0.0);
+}
+
+void print_rt_stats(const gpu::RtStats& st) {
+  std::fprintf(stderr,
+               "ocular: stats: backend rt; upload %.4f s; ao_volume %.4f s; geometry %.4f s; ao_pass %.4f s; "
+               "shade %.4f s; readback %.4f s; total %.4f s; GL %s%s%s\n",
+               st.upload_s, st.ao_volume_s, st.geometry_s, st.ao_pass_s, st.shade_s, st.readback_s, st.total_s,
+               st.gl_renderer.c_str(), st.cl_device.empty() ? "" : "; CL ", st.cl_device.c_str());
+}
+
 int run_render(const RenderArgs& args) {
-  if (args.backend != "ref")
-    throw InputError("--backend '" + args.backend + "': this build has the reference backend 'ref' only");
+  const bool rt = args.backend == "rt";
+  if (args.backend != "ref" && !rt)
+    throw InputError("--backend '" + args.backend + "': expected ref (Embree reference) or rt (OpenCL/OpenGL real time)");
   if (args.threads < 0) throw InputError("--threads must be >= 0");
   std::unique_ptr<tbb::global_control> limit;
   if (args.threads > 0)
@@ -131,6 +153,10 @@ int run_render(const RenderArgs& args) {
     throw InputError("-o '" + args.output + "': the output must end in .exr (EXR + PNG preview) or .png");
 
   Scene scene = make_scene(args);
+  if (!rt && !args.ao.empty() && scene.ao.method != AoMethod::Ray && scene.ao.method != AoMethod::None)
+    throw InputError("--ao " + args.ao + " is a real-time approximation: use it with --backend rt (ref renders ray AO)");
+  if (rt && !args.ao.empty() && scene.ao.method == AoMethod::Ray)
+    throw InputError("--ao ray is the reference's: use --backend ref, or --ao object|screen|darkening|none with rt");
   load_scene_structures(scene);
   GeometryStats gstats;
   SceneGeometry geometry = build_geometry(scene, &gstats);
@@ -139,31 +165,50 @@ int run_render(const RenderArgs& args) {
   if (geometry.empty()) throw InputError("nothing to render: no representation selects any atom");
   Camera camera = make_camera(scene, geometry);
 
-  EmbreeDevice device;
-  EmbreeScene embree(device, geometry);
-  ProgressBar bar(!args.quiet && ProgressBar::stderr_is_terminal());
-  ReferenceOptions opt;
-  opt.spp = scene.render.spp;
-  opt.target_error = scene.render.target_error;
-  opt.time_budget_s = scene.render.time_budget_s;
-  opt.seed = scene.render.seed;
-  opt.interrupter = &bar;
-  ReferenceStats rs;
-  Frame frame = render_reference(embree, camera, scene, opt, &rs);
-  bar.finish();
+  Frame frame;
+  std::string summary;
+  char buf[256];
+  if (rt) {
+    gpu::RtBackend backend;
+    gpu::RtStats st;
+    const AoMethod method = gpu::realtime_ao_method(scene.ao.method);
+    frame = backend.render(geometry, camera, scene, method, &st);
+    if (args.stats) print_rt_stats(st);
+    std::snprintf(buf, sizeof buf, "%zu primitives, rt, AO %s, %.3f s", geometry.spheres.size() + geometry.cylinders.size(),
+                  to_string(method), st.total_s);
+    summary = buf;
+  } else {
+    EmbreeDevice device;
+    EmbreeScene embree(device, geometry);
+    ProgressBar bar(!args.quiet && ProgressBar::stderr_is_terminal());
+    ReferenceOptions opt;
+    opt.spp = scene.render.spp;
+    opt.ao_rays_per_sample = scene.render.ao_rays_per_sample;
+    opt.target_error = scene.render.target_error;
+    opt.time_budget_s = scene.render.time_budget_s;
+    opt.seed = scene.render.seed;
+    opt.interrupter = &bar;
+    ReferenceStats rs;
+    frame = render_reference(embree, camera, scene, opt, &rs);
+    bar.finish();
+    if (args.stats) print_ref_stats(embree, rs);
+    std::snprintf(buf, sizeof buf, "%zu primitives, %d spp max, AO stderr mean %.4f max %.4f%s, BVH %.3f s, render %.2f s",
+                  embree.primitive_count(), rs.max_spp_taken, rs.ao_stderr_mean, rs.ao_stderr_max,
+                  rs.stopped_by_time ? ", stopped by time budget" : (rs.converged ? ", target error reached" : ""),
+                  embree.build_seconds(), rs.render_seconds);
+    summary = buf;
+  }
+  // Metadata for tools that read the EXR: the scene that made it.
+  frame.metadata["ocular:scene"] = args.input.empty() ? "embedded:1crn.pdb" : args.input;
 
   std::string png = png_only ? args.output : replace_extension(args.output, ".png");
   if (!png_only) write_exr(frame, args.output);
   write_png(frame, png);
   if (!args.quiet) {
+    for (const auto& kv : frame.metadata)
+      if (kv.first == "ocular:unavailable_aovs") std::fprintf(stderr, "ocular: warning: AOVs not produced: %s\n", kv.second.c_str());
     std::string what = png_only ? png : args.output + ", " + png;
-    std::fprintf(stderr,
-                 "ocular: wrote %s (%dx%d, %zu primitives, %d spp max, AO stderr mean %.4f max %.4f%s, BVH %.3f s, "
-                 "render %.2f s)\n",
-                 what.c_str(), frame.width, frame.height, embree.primitive_count(), rs.max_spp_taken,
-                 rs.ao_stderr_mean, rs.ao_stderr_max,
-                 rs.stopped_by_time ? ", stopped by time budget" : (rs.converged ? ", target error reached" : ""),
-                 embree.build_seconds(), rs.render_seconds);
+    std::fprintf(stderr, "ocular: wrote %s (%dx%d, %s)\n", what.c_str(), frame.width, frame.height, summary.c_str());
   }
   return 0;
 }
@@ -177,16 +222,20 @@ Runner add_render_command(CLI::App& app) {
                   "Scene .json, or a structure file (.pdb/.cif/.ent, optionally .gz); default: embedded crambin (1CRN)");
   cmd->add_option("-o,--output", args->output, "Output .exr (a .png preview is written beside it) or .png")
       ->capture_default_str();
-  cmd->add_option("--backend", args->backend, "Backend: ref (Embree reference)")->capture_default_str();
-  cmd->add_option("--spp", args->spp, "Samples per pixel (cap)");
+  cmd->add_option("--backend", args->backend, "Backend: ref (Embree reference) or rt (OpenCL + OpenGL real time)")
+      ->capture_default_str();
+  cmd->add_option("--spp", args->spp, "Samples per pixel: jittered primary rays (cap)");
+  cmd->add_option("--ao-rays", args->ao_rays, "AO rays per sample (AO samples per pixel = spp x this)");
   cmd->add_option("--target-error", args->target_error, "Stop when every covered pixel's AO standard error <= E");
   cmd->add_option("--time-budget", args->time_budget_s, "Stop after this many seconds (checked between passes)");
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT");
   cmd->add_option("--seed", args->seed, "Random seed (same seed, same image, any thread count)");
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
   cmd->add_option("--repr", args->repr, "Representation for a structure file: spacefill, sas, sticks, ball-and-stick");
-  cmd->add_option("--ao", args->ao, "Ambient occlusion: ray (true Monte-Carlo) or none");
+  cmd->add_option("--ao", args->ao,
+                  "Ambient occlusion: ray (ref: true Monte-Carlo), object|screen|darkening (rt approximations), none");
   cmd->add_option("--ao-distance", args->ao_distance, "Occlusion range in A, or inf (unbounded)");
+  cmd->add_flag("--stats", args->stats, "Print per-stage times on stderr");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar and no summary");
   return [args] { return run_render(*args); };
 }

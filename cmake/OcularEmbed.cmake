@@ -23,7 +23,7 @@ function(ocular_embed_sources out_cpp ns fn base)
   endforeach()
   # Included files are dependencies too: depend on every file in the folder.
   file(GLOB_RECURSE all_in_base CONFIGURE_DEPENDS ${base}/*)
-  string(REPLACE ";" "\\;" files_arg "${files}")
+  string(REPLACE ";" "|" files_arg "${files}")
   add_custom_command(
     OUTPUT ${out_cpp}
     COMMAND ${CMAKE_COMMAND} -DOUT=${out_cpp} -DNAMESPACE=${ns} -DFUNCTION=${fn} -DBASE=${base}

@@ -1,4 +1,4 @@
-# Script mode: cmake -DOUT=sources.cpp -DNAMESPACE=ns -DFUNCTION=fn -DBASE=dir -DFILES="a.cl;b.glsl" -P embed_sources.cmake
+# Script mode: cmake -DOUT=sources.cpp -DNAMESPACE=ns -DFUNCTION=fn -DBASE=dir -DFILES="a.cl|b.glsl" -P embed_sources.cmake
 # Embeds each file (path relative to BASE) as a string, with every line
 #   #include "other"
 # replaced by the contents of `other` (relative to the including file, recursively,
@@ -36,6 +36,7 @@ function(_resolve path out_var seen_var)
   set(${out_var} "${result}" PARENT_SCOPE)
 endfunction()
 
+string(REPLACE "|" ";" FILES "${FILES}")
 set(body "")
 set(names "")
 set(index 0)

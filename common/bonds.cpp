@@ -1,5 +1,7 @@
 #include "common/bonds.h"
 
+#include "common/sampler.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -9,14 +11,7 @@
 namespace ocular {
 namespace {
 
-uint64_t mix(uint64_t h) {  // splitmix64 finaliser
-  h ^= h >> 30;
-  h *= 0xbf58476d1ce4e5b9ULL;
-  h ^= h >> 27;
-  h *= 0x94d049bb133111ebULL;
-  h ^= h >> 31;
-  return h;
-}
+uint64_t mix(uint64_t h) { return hash_u64(h); }  // splitmix64 finaliser
 
 struct Cell {
   int64_t x, y, z;

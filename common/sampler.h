@@ -79,13 +79,33 @@ inline uint32_t nested_uniform_scramble(uint32_t x, uint32_t seed) {
 inline uint32_t sobol_dim0(uint32_t index) { return reverse_bits_u32(index); }
 
 // Sobol dimension 1: generator matrix = Pascal's triangle mod 2 (direction numbers of the
-// primitive polynomial x + 1). With dimension 0 it is a (0,2)-sequence.
-inline uint32_t sobol_dim1(uint32_t index) {
+// primitive polynomial x + 1). With dimension 0 it is a (0,2)-sequence. The matrix is
+// linear over GF(2), so it is applied a byte at a time from four 256-entry tables.
+inline uint32_t sobol_dim1_bitwise(uint32_t index) {
   uint32_t r = 0;
   for (uint32_t v = 0x80000000U; index != 0; index >>= 1, v ^= v >> 1) {
     if (index & 1U) r ^= v;
   }
   return r;
+}
+
+struct SobolDim1Tables {
+  uint32_t t[4][256];
+  constexpr SobolDim1Tables() : t{} {
+    for (uint32_t k = 0; k < 4; ++k)
+      for (uint32_t b = 0; b < 256; ++b) {
+        uint32_t index = b << (8 * k), r = 0;
+        for (uint32_t v = 0x80000000U; index != 0; index >>= 1, v ^= v >> 1)
+          if (index & 1U) r ^= v;
+        t[k][b] = r;
+      }
+  }
+};
+inline constexpr SobolDim1Tables kSobolDim1Tables{};
+
+inline uint32_t sobol_dim1(uint32_t index) {
+  const auto& T = kSobolDim1Tables.t;
+  return T[0][index & 0xffU] ^ T[1][(index >> 8) & 0xffU] ^ T[2][(index >> 16) & 0xffU] ^ T[3][index >> 24];
 }
 
 // One 64-bit key per (seed, pixel, domain). Each step is a bijection of its input, so for a
@@ -102,16 +122,27 @@ inline uint64_t sample_stream_key(uint64_t seed, uint64_t pixel, uint64_t domain
 inline uint64_t sample_domain_2d(uint32_t dim_pair) { return 2ULL * dim_pair; }
 inline uint64_t sample_domain_1d(uint32_t dim) { return 2ULL * dim + 1ULL; }
 
+// The 2D stream of one (seed, pixel, dim_pair): its scramble seeds computed once, so a
+// loop over samples pays only for the per-sample permutation.
+struct SampleStream2D {
+  uint32_t shuffle_seed, x_seed, y_seed;
+  SampleStream2D(uint64_t seed, uint64_t pixel, uint32_t dim_pair) {
+    const uint64_t key = sample_stream_key(seed, pixel, sample_domain_2d(dim_pair));
+    const uint64_t key2 = hash_u64(key ^ 0xd1b54a32d192ed03ULL);
+    shuffle_seed = uint32_t(key);
+    x_seed = uint32_t(key >> 32);
+    y_seed = uint32_t(key2);
+  }
+  Sample2 operator()(uint32_t sample_index) const {
+    const uint32_t index = nested_uniform_scramble(sample_index, shuffle_seed);
+    const uint32_t x = nested_uniform_scramble(sobol_dim0(index), x_seed);
+    const uint32_t y = nested_uniform_scramble(sobol_dim1(index), y_seed);
+    return Sample2{u32_to_unit(x), u32_to_unit(y)};
+  }
+};
+
 inline Sample2 sample_2d(uint64_t seed, uint64_t pixel, uint32_t sample_index, uint32_t dim_pair) {
-  const uint64_t key = sample_stream_key(seed, pixel, sample_domain_2d(dim_pair));
-  const uint64_t key2 = hash_u64(key ^ 0xd1b54a32d192ed03ULL);
-  const uint32_t shuffle_seed = uint32_t(key);
-  const uint32_t x_seed = uint32_t(key >> 32);
-  const uint32_t y_seed = uint32_t(key2);
-  const uint32_t index = nested_uniform_scramble(sample_index, shuffle_seed);
-  const uint32_t x = nested_uniform_scramble(sobol_dim0(index), x_seed);
-  const uint32_t y = nested_uniform_scramble(sobol_dim1(index), y_seed);
-  return Sample2{u32_to_unit(x), u32_to_unit(y)};
+  return SampleStream2D(seed, pixel, dim_pair)(sample_index);
 }
 
 inline double sample_1d(uint64_t seed, uint64_t pixel, uint32_t sample_index, uint32_t dim) {

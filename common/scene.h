@@ -110,7 +110,8 @@ struct AoSpec {
 };
 
 struct RenderSpec {
-  int spp = 64;                    // samples per pixel cap
+  int spp = 16;                    // samples per pixel cap (jittered primary rays)
+  int ao_rays_per_sample = 4;      // AO rays from each sample's hit: AO samples/pixel = spp * this
   double target_error = 0.0;       // stop when every covered pixel's AO stderr <= this (0: off)
   double time_budget_s = 0.0;      // stop after this much time (0: off)
   uint64_t seed = 0;

@@ -276,8 +276,9 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
     if (auto k = opt(*c, "darkening_sigma_px")) s.ao.darkening_sigma_px = get_positive(*k);
   }
   if (auto c = opt(n, "render")) {
-    check_keys(*c, {"spp", "target_error", "time_budget_s", "seed"});
+    check_keys(*c, {"spp", "ao_rays_per_sample", "target_error", "time_budget_s", "seed"});
     if (auto k = opt(*c, "spp")) s.render.spp = int(get_integer(*k, 1, std::numeric_limits<int>::max()));
+    if (auto k = opt(*c, "ao_rays_per_sample")) s.render.ao_rays_per_sample = int(get_integer(*k, 1, 4096));
     if (auto k = opt(*c, "target_error")) s.render.target_error = get_at_least(*k, 0);
     if (auto k = opt(*c, "time_budget_s")) s.render.time_budget_s = get_at_least(*k, 0);
     if (auto k = opt(*c, "seed")) s.render.seed = get_uint64(*k);
@@ -351,6 +352,7 @@ std::string scene_to_json(const Scene& s) {
       {"darkening_strength", s.ao.darkening_strength},
       {"darkening_sigma_px", s.ao.darkening_sigma_px}};
   j["render"] = {{"spp", s.render.spp},
+                 {"ao_rays_per_sample", s.render.ao_rays_per_sample},
                  {"target_error", s.render.target_error},
                  {"time_budget_s", s.render.time_budget_s},
                  {"seed", s.render.seed}};

@@ -7,6 +7,7 @@
 #pragma once
 #include <cstdint>
 
+#include "common/sampler.h"
 #include "cpu_ref/embree_scene.h"
 
 namespace ocular {
@@ -21,6 +22,11 @@ struct AoEstimate {
 // stream `stream`) from p unoccluded within max_distance_A? Returns 1 or 0.
 double ao_visibility_sample(const EmbreeScene& scene, const Vec3d& p, const Vec3d& n, double max_distance_A,
                             uint64_t seed, uint64_t stream, uint32_t sample_index, uint32_t dim_pair);
+
+// The unoccluded fraction of `count` directions at (p, n): directions number
+// first_index .. first_index + count - 1 of `stream` (one basis for all of them).
+double ao_visibility_fraction(const EmbreeScene& scene, const Vec3d& p, const Vec3d& n, double max_distance_A,
+                              const SampleStream2D& stream, uint32_t first_index, uint32_t count);
 
 // `samples` visibility samples at (p, n).
 AoEstimate estimate_ao(const EmbreeScene& scene, const Vec3d& p, const Vec3d& n, uint32_t samples,

@@ -51,6 +51,9 @@ double ao_stop_error(const PixelAccum& p) {
 Frame render_reference(const EmbreeScene& scene, const Camera& camera, const Scene& settings,
                        const ReferenceOptions& opt, ReferenceStats* stats_out) {
   if (opt.spp < 1) throw InputError("spp must be at least 1");
+  if (opt.ao_rays_per_sample < 1 || opt.ao_rays_per_sample > 4096)
+    throw InputError("ao_rays_per_sample must be in 1..4096");
+  const uint32_t K = uint32_t(opt.ao_rays_per_sample);
   if (!(opt.target_error >= 0)) throw InputError("target error must be >= 0");
   const int W = camera.width(), H = camera.height();
   const AovRequest& aov = settings.aovs;
@@ -119,8 +122,9 @@ Frame render_reference(const EmbreeScene& scene, const Camera& camera, const Sce
           const size_t p = size_t(j) * W + i;
           PixelAccum& a = acc[p];
           if (a.done) continue;
+          const SampleStream2D jitter(seed, p, kDimJitter), ao_dirs(seed, p, kDimAo);
           for (int s = s_begin; s < s_end; ++s) {
-            Sample2 jit = sample_2d(seed, p, uint32_t(s), kDimJitter);
+            Sample2 jit = jitter(uint32_t(s));
             Ray ray = camera.generate_ray(i + jit.u, j + jit.v);
             SurfaceHit h;
             ++prim;
@@ -129,8 +133,8 @@ Frame render_reference(const EmbreeScene& scene, const Camera& camera, const Sce
             if (scene.intersect(ray, 0.0, HUGE_VAL, &h)) {
               a.covered = true;
               if (ao_on) {
-                vis = ao_visibility_sample(scene, h.position, h.normal, ao_range, seed, p, uint32_t(s), kDimAo);
-                ++aor;
+                vis = ao_visibility_fraction(scene, h.position, h.normal, ao_range, ao_dirs, uint32_t(s) * K, K);
+                aor += K;
               }
               Rgb c = shade_local(h.albedo, h.normal, -ray.dir, lights, mat, vis);
               a.r += c.r; a.g += c.g; a.b += c.b; a.a += 1;
@@ -203,6 +207,7 @@ Frame render_reference(const EmbreeScene& scene, const Camera& camera, const Sce
   frame.metadata["ocular:ao_method"] = ao_on ? "ray" : "none";
   frame.metadata["ocular:ao_max_distance_A"] = std::isfinite(ao_range) ? std::to_string(ao_range) : "inf";
   frame.metadata["ocular:spp"] = std::to_string(max_n);
+  frame.metadata["ocular:ao_rays_per_sample"] = std::to_string(K);
   frame.metadata["ocular:seed"] = std::to_string(seed);
   frame.metadata["ocular:ao_stderr_max"] = std::to_string(err_max);
   if (stats_out) *stats_out = st;

@@ -4,8 +4,9 @@
 //
 // Per pixel: the primary ray through the pixel center gives Z, N, albedo and atom_id;
 // each sample s then traces a ray jittered inside the pixel (box filter), and from its
-// hit one cosine-weighted AO ray; the sample's color is the local lighting times that
-// visibility. Color and AO are the means over samples, AO_stderr the standard error.
+// hit `ao_rays_per_sample` cosine-weighted AO rays (directions s*K .. s*K+K-1 of one
+// stratified stream per pixel); the sample's AO value is their unoccluded fraction, its
+// color the local lighting times that value. Color and AO are the means over samples, AO_stderr the standard error.
 // Rendering stops at `spp` samples, when every covered pixel's AO standard error is at
 // most `target_error` (per pixel: a converged pixel stops taking samples), or when the
 // time budget is spent (checked between passes).
@@ -21,7 +22,8 @@
 namespace ocular {
 
 struct ReferenceOptions {
-  int spp = 64;
+  int spp = 16;
+  int ao_rays_per_sample = 4;  // K: AO samples per pixel = spp * K
   double target_error = 0;     // 0: off
   double time_budget_s = 0;    // 0: off
   uint64_t seed = 0;

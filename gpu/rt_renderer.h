@@ -26,6 +26,35 @@ struct RtStats {
   std::string cl_device;     // OpenCL device (object-space AO only)
 };
 
-class RtRenderer;  // owns the EGL/GL context (and the OpenCL context when needed)
+// Owns a headless EGL/OpenGL 4.5 core context and everything on it. The shader
+// programs are built once, in the constructor; render targets are allocated on the
+// first render of a size and reused while the size stays the same. Not thread safe:
+// use one renderer per thread (render() makes its context current on the caller's thread).
+class RtRenderer {
+ public:
+  RtRenderer();  // creates the EGL/GL context and builds the programs; DeviceError on failure
+  ~RtRenderer();
+  RtRenderer(const RtRenderer&) = delete;
+  RtRenderer& operator=(const RtRenderer&) = delete;
+
+  // Renders the Frame for `camera` (its width x height). `method`: Object (needs
+  // `volume`, the density volume of ao_volume.h), Screen, Darkening, None; Ray throws
+  // InputError ("rt has no ray AO"). Settings used: lights, material, image.background,
+  // ao (the chosen method's parameters) and aovs (planes not requested stay empty).
+  // stats->ao_volume_s and cl_device are left for the caller (the volume is its input).
+  Frame render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, AoMethod method,
+               const AoVolume* volume, RtStats* stats = nullptr);
+
+  const std::string& gl_renderer() const;
+  const std::string& gl_version() const;
+  // Steady-state counters: programs built (constant after construction) and render
+  // target allocations (one per distinct consecutive image size).
+  int program_builds() const;
+  int target_allocations() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace ocular::gpu

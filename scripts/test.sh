@@ -8,7 +8,8 @@ bash scripts/install-deps.sh
 jobs="$(nproc)"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs"
+# PoCL and Mesa are installed above: the real-time (gpu) tests must run, not skip.
+OCULAR_REQUIRE_GPU=1 ctest --test-dir build --output-on-failure -j"$jobs"
 if [ "${OCULAR_SKIP_SANITIZER:-0}" != "1" ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOCULAR_SANITIZE=ON -DOCULAR_BUILD_BENCH=OFF
   cmake --build build-asan -j"$jobs"

@@ -131,6 +131,17 @@ TEST(Sampler, KnownValuesPinTheStreams) {
   EXPECT_EQ(sobol_dim1(4), 0xa0000000U);
   EXPECT_EQ(sobol_dim1(8), 0xf0000000U);
   EXPECT_EQ(sobol_dim1(3), 0x40000000U);
+  // The byte-table form equals the bit-by-bit definition.
+  for (uint32_t i = 0; i < 100000; ++i) {
+    const uint32_t x = hash_u32(i);
+    ASSERT_EQ(sobol_dim1(x), sobol_dim1_bitwise(x)) << x;
+  }
+  // A hoisted stream gives the same samples as the one-shot function.
+  const SampleStream2D stream(5, 77, 3);
+  for (uint32_t i = 0; i < 1000; ++i) {
+    ASSERT_EQ(stream(i).u, sample_2d(5, 77, i, 3).u);
+    ASSERT_EQ(stream(i).v, sample_2d(5, 77, i, 3).v);
+  }
   const Sample2 a = sample_2d(0, 0, 0, 0), b = sample_2d(1, 2, 3, 4), c = sample_2d(42, 1000, 0xffffffffU, 7);
   EXPECT_EQ(fixed(a.u), 0x28a379ebU);
   EXPECT_EQ(fixed(a.v), 0x4bedf9a2U);

@@ -218,7 +218,7 @@ TEST(SceneJson, UnknownKeysSuggestTheNearestKnownKey) {
             "scene.json: $.zzzzzz: unknown key (known keys: \"structures\", \"representations\", \"camera\", "
             "\"lights\", \"material\", \"image\", \"ao\", \"render\", \"aovs\")");
   EXPECT_EQ(error_of(with(R"(, "render": {"my key": 1})")),
-            "scene.json: $.render[\"my key\"]: unknown key (known keys: \"spp\", \"target_error\", "
+            "scene.json: $.render[\"my key\"]: unknown key (known keys: \"spp\", \"ao_rays_per_sample\", \"target_error\", "
             "\"time_budget_s\", \"seed\")");
   EXPECT_EQ(error_of(R"({"structures": [{"path": "a.pdb", "modle": 1}]})"),
             "scene.json: $.structures[0].modle: unknown key (did you mean \"model\"?)");

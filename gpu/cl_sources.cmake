@@ -1,0 +1,7 @@
+# OpenCL side of the real-time backend.
+set(OCULAR_GPU_CL_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/ao_volume.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ao_volume_builder.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cl_context.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cl_program.cpp
+)
