@@ -1,6 +1,7 @@
 # The reference backend's speed/accuracy benchmark, side by side with Tachyon when it is
 # installed (see README.md in this folder).
-add_executable(ocular_render_bench render_bench.cpp tachyon_scene.cpp)
+add_executable(ocular_render_bench render_bench.cpp render_bench_options.cpp converged_reference.cpp
+                                  tachyon_compare.cpp tachyon_scene.cpp)
 target_link_libraries(ocular_render_bench PRIVATE ocular_cpu_ref ocular_common embree TBB::tbb
                       nlohmann_json::nlohmann_json)
 # Default structure paths (scenes/structures/...) are tried relative to the working
@@ -18,3 +19,7 @@ if(OCULAR_BUILD_TESTS)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(render_bench_quick PROPERTIES LABELS bench TIMEOUT 300)
 endif()
+
+# Real-time backend frame times per stage (PoCL + llvmpipe here; a GPU elsewhere).
+add_executable(ocular_rt_frame_bench rt_frame_bench.cpp)
+target_link_libraries(ocular_rt_frame_bench PRIVATE ocular_gpu ocular_common nlohmann_json::nlohmann_json)

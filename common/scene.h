@@ -96,7 +96,7 @@ struct AoSpec {
   // object: density volume with `volume_resolution` voxels along the longest axis of
   // the primitives' bounds; AO = clamp(1 - density_scale_g * density(p + lambda n), 0, 1)
   // with lambda half a voxel and density the filled volume fraction.
-  int volume_resolution = 32;
+  int volume_resolution = 8;
   double density_scale_g = 1.0;
   // screen: hemisphere samples within ssao_radius_A of each pixel's position, compared
   // with the depth buffer, then a blur of ssao_blur_px pixels.

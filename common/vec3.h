@@ -35,11 +35,12 @@ template <typename T> constexpr Vec3T<T> cross(const Vec3T<T>& a, const Vec3T<T>
 template <typename T> T length(const Vec3T<T>& a) { return std::sqrt(dot(a, a)); }
 template <typename T> constexpr T length2(const Vec3T<T>& a) { return dot(a, a); }
 template <typename T> Vec3T<T> normalize(const Vec3T<T>& a) { return a / length(a); }
-template <typename T> Vec3T<T> vmin(const Vec3T<T>& a, const Vec3T<T>& b) {
-  return {std::fmin(a.x, b.x), std::fmin(a.y, b.y), std::fmin(a.z, b.z)};
+// Component-wise min/max (plain comparisons, inlined; inputs are finite by contract).
+template <typename T> constexpr Vec3T<T> vmin(const Vec3T<T>& a, const Vec3T<T>& b) {
+  return {a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y, a.z < b.z ? a.z : b.z};
 }
-template <typename T> Vec3T<T> vmax(const Vec3T<T>& a, const Vec3T<T>& b) {
-  return {std::fmax(a.x, b.x), std::fmax(a.y, b.y), std::fmax(a.z, b.z)};
+template <typename T> constexpr Vec3T<T> vmax(const Vec3T<T>& a, const Vec3T<T>& b) {
+  return {a.x > b.x ? a.x : b.x, a.y > b.y ? a.y : b.y, a.z > b.z ? a.z : b.z};
 }
 template <typename T> bool is_finite(const Vec3T<T>& a) {
   return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);

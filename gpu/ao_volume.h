@@ -26,7 +26,7 @@ struct AoVolume {
 };
 
 struct AoVolumeParams {
-  int resolution = 32;   // voxels along the longest axis of the primitives' bounds
+  int resolution = 8;    // voxels along the longest axis of the primitives' bounds
 };
 
 // The grid layout for a set of primitives: bounds of all primitives (with radii) padded

@@ -34,33 +34,6 @@ cl_float4 f4(double x, double y, double z, double w) {
   return v;
 }
 
-// geometry.bounds(), in one tight pass: the same values (the same comparisons as
-// vmin/vmax, NaN ignored like fmin/fmax), without a libm call per coordinate.
-Bounds3d primitive_bounds(const SceneGeometry& g) {
-  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  auto add = [&](const Vec3d& c, double r) {
-    const double p[3] = {c.x, c.y, c.z};
-    for (int a = 0; a < 3; ++a) {
-      const double l = p[a] - r, h = p[a] + r;  // as add(c - r), add(c + r)
-      lo[a] = l < lo[a] ? l : lo[a];
-      lo[a] = h < lo[a] ? h : lo[a];
-      hi[a] = l > hi[a] ? l : hi[a];
-      hi[a] = h > hi[a] ? h : hi[a];
-    }
-  };
-  for (const auto& s : g.spheres) add(s.center, s.radius);
-  for (const auto& c : g.cylinders) {
-    add(c.p0, c.radius);
-    add(c.p1, c.radius);
-  }
-  Bounds3d b;
-  if (lo[0] <= hi[0]) {  // Bounds3d::empty() looks at x only
-    b.lo = Vec3d{lo[0], lo[1], lo[2]};
-    b.hi = Vec3d{hi[0], hi[1], hi[2]};
-  }
-  return b;
-}
-
 double span_s(const cl::Event& first, const cl::Event& last) {
   cl_ulong a = first.getProfilingInfo<CL_PROFILING_COMMAND_START>();
   cl_ulong b = last.getProfilingInfo<CL_PROFILING_COMMAND_END>();
@@ -103,7 +76,7 @@ void AoVolumeBuilder::build(const SceneGeometry& geometry, const AoVolumeParams&
                             AoVolumeTimings* t) {
   AoVolumeTimings timings;
   const auto t_pack = Clock::now();
-  AoVolume layout = ao_volume_layout(primitive_bounds(geometry), params);  // InputError for bad params
+  AoVolume layout = ao_volume_layout(geometry.bounds(), params);  // InputError for bad params
   out->nx = layout.nx;
   out->ny = layout.ny;
   out->nz = layout.nz;

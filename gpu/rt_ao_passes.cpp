@@ -5,12 +5,20 @@
 #include <cstring>
 
 #include "common/error.h"
+#include "gpu/kernels/ao_volume_shared.h"
 
 namespace ocular::gpu {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// What is left of the own voxel after subtracting the primitive's fill, below which the
+// voxel counts as holding nothing else: float rounding of the fill and the builder's
+// fixed point (units of 1/OCULAR_AO_FIXED_ONE of a voxel, rounded per primitive).
+constexpr double OWN_RELATIVE_TOLERANCE = 1e-5;
+constexpr double OWN_ABSOLUTE_TOLERANCE = 2.0 / double(OCULAR_AO_FIXED_ONE);
+double own_tolerance(double fill) { return OWN_RELATIVE_TOLERANCE * fill + OWN_ABSOLUTE_TOLERANCE; }
 
 double radical_inverse_2(uint32_t i) {
   i = (i << 16) | (i >> 16);
@@ -154,19 +162,43 @@ void AoPasses::object_space(const AoSpec& spec, const RtView& view, RenderTarget
   glTextureSubImage3D(volume_texture_.get(), 0, 0, 0, 0, vol.nx, vol.ny, vol.nz, GL_RED, GL_FLOAT,
                       vol.density.data());
 
-  // Each primitive's own voxel (floor((c - origin) / voxel), clamped, in double as the
-  // volume's rules state) and fill fraction volume / voxel^3.
+  // Each primitive's own voxel and fill fraction volume / voxel^3. The voxel is
+  // floor((c - origin) / voxel) (ao_volume.h, in double); a builder that works in float
+  // may put a center within rounding of a voxel boundary into the neighbour, so where
+  // the floor voxel does not hold the primitive's fill but a neighbour across such a
+  // boundary does, that neighbour is taken.
   std::vector<int32_t> info(primitives.size() * 4);
   const double voxel3 = vol.voxel_A * vol.voxel_A * vol.voxel_A;
   const int dims[3] = {vol.nx, vol.ny, vol.nz};
+  auto density = [&](const int* v) {
+    return vol.density[size_t(v[0]) + size_t(vol.nx) * (size_t(v[1]) + size_t(vol.ny) * size_t(v[2]))];
+  };
   for (size_t i = 0; i < primitives.size(); ++i) {
     const Vec3d rel = (primitives[i].center - vol.origin) / vol.voxel_A;
+    const double fill = primitives[i].volume / voxel3;
+    const double holds = fill - own_tolerance(fill);
+    int v[3], lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
-      const double f = std::floor(rel[a]);
-      info[4 * i + a] = int32_t(std::clamp(f, 0.0, double(dims[a] - 1)));
+      const double f = std::floor(rel[a]), frac = rel[a] - f, eps = 2e-4 * std::max(1.0, std::fabs(rel[a]));
+      v[a] = int(std::clamp(f, 0.0, double(dims[a] - 1)));
+      lo[a] = frac < eps ? std::max(0, v[a] - 1) : v[a];
+      hi[a] = frac > 1.0 - eps ? std::min(dims[a] - 1, v[a] + 1) : v[a];
     }
-    const float fill = float(primitives[i].volume / voxel3);
-    std::memcpy(&info[4 * i + 3], &fill, sizeof fill);
+    if (density(v) < holds) {
+      bool found = false;
+      for (int z = lo[2]; z <= hi[2] && !found; ++z)
+        for (int y = lo[1]; y <= hi[1] && !found; ++y)
+          for (int x = lo[0]; x <= hi[0] && !found; ++x) {
+            const int c[3] = {x, y, z};
+            if (density(c) >= holds) {
+              v[0] = x, v[1] = y, v[2] = z;
+              found = true;
+            }
+          }
+    }
+    for (int a = 0; a < 3; ++a) info[4 * i + a] = v[a];
+    const float fill_f = float(fill);
+    std::memcpy(&info[4 * i + 3], &fill_f, sizeof fill_f);
   }
   primitive_ao_.upload(info.data(), info.size() * sizeof(int32_t));
   primitive_ao_.bind_storage(4);
@@ -177,6 +209,8 @@ void AoPasses::object_space(const AoSpec& spec, const RtView& view, RenderTarget
   object_.set("voxel_A", float(vol.voxel_A));
   object_.set("volume_dims", vol.nx, vol.ny, vol.nz);
   object_.set("density_scale_g", float(spec.density_scale_g));
+  object_.set("own_relative_tolerance", float(OWN_RELATIVE_TOLERANCE));
+  object_.set("own_absolute_tolerance", float(OWN_ABSOLUTE_TOLERANCE));
   full_screen(object_, t.ao_fbo[0].get(), t);
 }
 

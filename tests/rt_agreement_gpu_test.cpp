@@ -15,9 +15,11 @@
 #include "common/default_scene.h"
 #include "common/error.h"
 #include "common/representation.h"
+#include "common/shading.h"
 #include "cpu_ref/embree_scene.h"
 #include "cpu_ref/reference_renderer.h"
 #include "gpu/egl_context.h"
+#include "gpu/gl_program.h"
 #include "gpu/rt_renderer.h"
 #include "tests/gpu_test_support.h"
 #include "tests/test_paths.h"
@@ -89,8 +91,10 @@ Agreement compare(const Frame& ref, const Frame& rt) {
       for (int c = 0; c < 3; ++c) dc.push_back(std::fabs(double(ref.rgba[4 * p + c]) - double(rt.rgba[4 * p + c])));
       if (ref.atom_id[p] == rt.atom_id[p]) {
         ++same_id;
-        for (int c = 0; c < 3; ++c)
-          a.albedo_max = std::max(a.albedo_max, std::fabs(double(ref.albedo[3 * p + c]) - double(rt.albedo[3 * p + c])));
+        for (int c = 0; c < 3; ++c) {
+          const double d_alb = std::fabs(double(ref.albedo[3 * p + c]) - double(rt.albedo[3 * p + c]));
+          a.albedo_max = std::max(a.albedo_max, d_alb);
+        }
       }
     }
   a.iou = uni ? double(inter) / double(uni) : 1.0;
@@ -222,6 +226,20 @@ TEST(RtAgreement, OpenEndShowsInnerWall) {
   Camera cam(Projection::Perspective, {0.4, 0.3, 8}, {0, 0, -3}, {0, 1, 0}, 30, 10, 161, 121);
   const Agreement a = check_agreement("open end, inner wall", g, cam, settings_for(161, 121));
   EXPECT_GT(a.shared, size_t(3000));
+}
+
+TEST(RtAgreement, EyeInsideSphereAndTube) {
+  REQUIRE_GL();
+  // The eye inside a large sphere and inside an open tube's bounding box: the glyphs
+  // fall back to full-image proxies; the inner wall, the sphere seen from inside through
+  // the tube's far end, and a small sphere agree with the reference.
+  SceneGeometry g;
+  g.spheres.push_back({Vec3d{0, 0, 0}, 20.0, Rgb(0.3f, 0.6f, 0.3f), 0});
+  g.spheres.push_back({Vec3d{0.3, 0.2, -1.0}, 0.6, Rgb(0.9f, 0.1f, 0.1f), 1});
+  g.cylinders.push_back({Vec3d{0, 0, 8}, Vec3d{0, 0, -3}, 1.5, Rgb(0.5f, 0.5f, 0.9f), 2, false, false});
+  Camera cam(Projection::Perspective, {0.2, -0.1, 5}, {0, 0, -3}, {0, 1, 0}, 60, 10, 200, 150);
+  const Agreement a = check_agreement("eye inside sphere and tube", g, cam, settings_for(200, 150));
+  EXPECT_GT(a.shared, size_t(25000));
 }
 
 TEST(RtAgreement, CrambinSpacefillPerspective) {
@@ -373,6 +391,72 @@ TEST(RtFrame, RayAoIsRejected) {
     EXPECT_NE(std::string(e.what()).find("rt has no ray AO"), std::string::npos) << e.what();
   }
   EXPECT_THROW(renderer().render(g, cam, s, AoMethod::Object, nullptr), InputError);
+}
+
+TEST(RtFrame, ShadingIsTheSharedFormula) {
+  REQUIRE_GL();
+  // The GLSL mirror of shade_local against common/shading.h on rt's own planes: colored
+  // camera- and world-space lights, one from behind (n.l <= 0 everywhere it matters).
+  Crambin c = crambin(ReprType::BallAndStick, Projection::Perspective, 240, 180);
+  c.scene.lights.clear();
+  c.scene.lights.push_back({Vec3d{-1, 1, 1}, LightSpace::Camera, Rgb(1.0f, 0.9f, 0.8f), 0.9});
+  c.scene.lights.push_back({Vec3d{0.3, -1, 0.2}, LightSpace::World, Rgb(0.2f, 0.4f, 1.0f), 0.6});
+  c.scene.lights.push_back({Vec3d{0, 0, -1}, LightSpace::Camera, Rgb(1, 1, 1), 2.0});
+  c.scene.material = Material{0.3, 0.6, 0.4, 25.0};
+  const Camera cam = make_camera(c.scene, c.geometry);
+  const Frame f = renderer().render(c.geometry, cam, c.scene, AoMethod::Darkening, nullptr);
+  std::vector<ShadingLight> lights;
+  for (const DirectionalLight& L : c.scene.lights) {
+    const Vec3d d = L.space == LightSpace::Camera ? cam.camera_to_world(L.direction) : L.direction;
+    lights.push_back({normalize(d), Rgb(float(L.color.r * L.intensity), float(L.color.g * L.intensity),
+                                        float(L.color.b * L.intensity))});
+  }
+  double worst = 0;
+  size_t n = 0;
+  for (int j = 0; j < f.height; ++j)
+    for (int i = 0; i < f.width; ++i) {
+      const size_t p = size_t(j) * f.width + i;
+      if (f.atom_id[p] < 0) continue;
+      const Vec3d nrm{f.normal[3 * p], f.normal[3 * p + 1], f.normal[3 * p + 2]};
+      const Rgb alb(f.albedo[3 * p], f.albedo[3 * p + 1], f.albedo[3 * p + 2]);
+      const Rgb e = shade_local(alb, nrm, -cam.generate_ray(i + 0.5, j + 0.5).dir, lights, c.scene.material, f.ao[p]);
+      worst = std::max({worst, double(std::fabs(e.r - f.rgba[4 * p])), double(std::fabs(e.g - f.rgba[4 * p + 1])),
+                        double(std::fabs(e.b - f.rgba[4 * p + 2]))});
+      ++n;
+    }
+  std::printf("[shading] max |rt - shade_local| over %zu pixels: %.2e\n", n, worst);
+  EXPECT_GT(n, 1000u);
+  EXPECT_LT(worst, 1e-4);
+}
+
+TEST(RtGl, ContextAndProgramErrors) {
+  REQUIRE_GL();
+  RtRenderer& r = renderer();  // a current context for the compile test
+  EXPECT_NE(r.gl_version().find("4."), std::string::npos) << r.gl_version();
+  EXPECT_FALSE(r.gl_renderer().empty());
+  try {
+    gpu::compile_shader(GL_FRAGMENT_SHADER, "broken.glsl", "#version 450 core\nvoid main() { undefined_call(); }\n");
+    FAIL() << "broken shader compiled";
+  } catch (const DeviceError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("GL: cannot compile fragment shader broken.glsl\n", 0), 0u) << m;
+    EXPECT_GT(m.size(), std::string("GL: cannot compile fragment shader broken.glsl\n").size()) << "no info log";
+  }
+  EXPECT_THROW(gpu::GlProgram("fullscreen_vs.glsl", "no_such_shader.glsl"), DeviceError);
+  // A display path that fails reports one line (here the default display may or may
+  // not work; either outcome is fine, a multi-line or non-EGL message is not).
+  const char* old = std::getenv("OCULAR_EGL_PLATFORM");
+  const std::string saved = old ? old : "";
+  setenv("OCULAR_EGL_PLATFORM", "default", 1);
+  try {
+    gpu::EglContext ctx;
+    EXPECT_FALSE(ctx.renderer().empty());
+  } catch (const DeviceError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("EGL: ", 0), 0u) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+  if (old) setenv("OCULAR_EGL_PLATFORM", saved.c_str(), 1); else unsetenv("OCULAR_EGL_PLATFORM");
 }
 
 TEST(RtFrame, CrambinStageTimings) {

@@ -2,9 +2,10 @@
 // sphere is exactly 1 (its own volume is taken out), and below 1 where two spheres
 // touch; screen-space AO and depth darkening leave an isolated sphere's interior at ~1;
 // on crambin the methods give visibly different AO planes; `none` gives exactly 1.
-// The density volume is built here on the CPU with the rules of gpu/ao_volume.h (each
-// primitive's volume in the voxel that holds its center, divided by the voxel volume),
-// so these tests do not depend on the OpenCL builder.
+// The density volume is built here on the CPU on ao_volume_layout's grid with the rules
+// of gpu/ao_volume.h (each primitive's volume in the voxel that holds its center,
+// divided by the voxel volume), so most tests do not depend on the OpenCL builder; the
+// last ones repeat the known answers with the OpenCL builder's volume.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +20,8 @@
 #include "common/error.h"
 #include "common/representation.h"
 #include "gpu/ao_volume.h"
+#include "gpu/ao_volume_builder.h"
+#include "gpu/cl_context.h"
 #include "gpu/egl_context.h"
 #include "gpu/rt_ao_passes.h"
 #include "gpu/rt_renderer.h"
@@ -45,19 +48,14 @@ RtRenderer& renderer() {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// gpu/ao_volume.h's rules on the CPU: bounds padded by one voxel on every side, cubic
-// voxels of (longest extent / resolution); each primitive's volume (4/3 pi r^3 or
-// pi r^2 L, at the sphere center / cylinder midpoint) added to voxel
-// floor((c - origin) / voxel), divided by the voxel volume.
+// gpu/ao_volume.h's rules on the CPU, on ao_volume_layout's grid (bounds padded by one
+// voxel, cubic voxels of longest extent / resolution): each primitive's volume
+// (4/3 pi r^3 or pi r^2 L, at the sphere center / cylinder midpoint) added to voxel
+// floor((c - origin) / voxel), divided by the voxel volume; summed in double.
 AoVolume cpu_ao_volume(const SceneGeometry& g, int resolution) {
-  const Bounds3d b = g.bounds();
-  const Vec3d e = b.extent();
-  AoVolume v;
-  v.voxel_A = std::max({e.x, e.y, e.z}) / resolution;
-  v.origin = b.lo - Vec3d{v.voxel_A, v.voxel_A, v.voxel_A};
-  v.nx = int(std::ceil(e.x / v.voxel_A - 1e-9)) + 2;
-  v.ny = int(std::ceil(e.y / v.voxel_A - 1e-9)) + 2;
-  v.nz = int(std::ceil(e.z / v.voxel_A - 1e-9)) + 2;
+  gpu::AoVolumeParams params;
+  params.resolution = resolution;
+  AoVolume v = gpu::ao_volume_layout(g.bounds(), params);
   std::vector<double> acc(v.voxel_count(), 0.0);
   const double voxel3 = v.voxel_A * v.voxel_A * v.voxel_A;
   auto add = [&](const Vec3d& c, double volume) {
@@ -261,6 +259,73 @@ TEST(RtAo, MethodsDifferOnCrambinAndNoneIsOne) {
     if (frames[0].atom_id[p] >= 0) {
       ASSERT_LE(frames[0].rgba[4 * p], frames[3].rgba[4 * p] + 1e-6f);
     }
+}
+
+#define REQUIRE_CL()                                   \
+  do {                                                 \
+    std::string why_;                                  \
+    bool ok_ = gpu::ClContext::available(&why_);       \
+    OCULAR_REQUIRE_DEVICE(ok_, why_);                  \
+  } while (0)
+
+struct ClBuilder {
+  gpu::ClContext cl;
+  gpu::AoVolumeBuilder builder{cl};
+  AoVolume build(const SceneGeometry& g, int resolution) {
+    gpu::AoVolumeParams p;
+    p.resolution = resolution;
+    return builder.build(g, p);
+  }
+};
+
+ClBuilder& cl_builder() {
+  static std::unique_ptr<ClBuilder> b = std::make_unique<ClBuilder>();
+  return *b;
+}
+
+TEST(RtAoOpenCl, IsolatedSphereIsExactlyOneWithTheBuildersVolume) {
+  REQUIRE_GL();
+  REQUIRE_CL();
+  for (int res : {1, 2, 5, 32, 100}) {
+    for (const Vec3d& c : {Vec3d{0, 0, 0}, Vec3d{3.3, -1.7, 12.1}, Vec3d{1e5, 2e4, -3e4}}) {
+      for (double r : {0.4, 1.7, 6.0}) {
+        SceneGeometry g;
+        g.spheres.push_back({c, r, Rgb(0.8f, 0.8f, 0.8f), 0});
+        const AoVolume vol = cl_builder().build(g, res);
+        const Camera cam = frame_sphere(c, r, CameraSpec{}, 64, 48);
+        Scene s = settings_for(64, 48);
+        s.ao.density_scale_g = 5.0;
+        const Frame f = renderer().render(g, cam, s, AoMethod::Object, &vol);
+        ASSERT_GT(summarize(f).covered, 500u);
+        for (size_t p = 0; p < f.pixel_count(); ++p)
+          ASSERT_EQ(f.ao[p], 1.0f) << "resolution " << res << " r " << r << " pixel " << p;
+      }
+    }
+  }
+  // A lone cylinder (its volume at the midpoint) is unoccluded too.
+  SceneGeometry g;
+  g.cylinders.push_back({Vec3d{-2, 1, 0}, Vec3d{3, -1, 1}, 0.5, Rgb(1, 1, 1), 0, true, true});
+  const AoVolume vol = cl_builder().build(g, 3);
+  const Camera cam = frame_sphere(Vec3d{0.5, 0, 0.5}, 3.0, CameraSpec{}, 64, 48);
+  const Frame f = renderer().render(g, cam, settings_for(64, 48), AoMethod::Object, &vol);
+  ASSERT_GT(summarize(f).covered, 200u);
+  for (size_t p = 0; p < f.pixel_count(); ++p) ASSERT_EQ(f.ao[p], 1.0f) << p;
+}
+
+TEST(RtAoOpenCl, CrambinMatchesTheCpuVolume) {
+  REQUIRE_GL();
+  REQUIRE_CL();
+  CrambinScene c = crambin(320, 240);
+  for (int res : {8, 32}) {
+    const AoVolume cpu = cpu_ao_volume(c.geometry, res), gpu_vol = cl_builder().build(c.geometry, res);
+    const Frame a = renderer().render(c.geometry, c.camera, c.scene, AoMethod::Object, &cpu);
+    const Frame b = renderer().render(c.geometry, c.camera, c.scene, AoMethod::Object, &gpu_vol);
+    double worst = 0;
+    for (size_t p = 0; p < a.pixel_count(); ++p) worst = std::max(worst, double(std::fabs(a.ao[p] - b.ao[p])));
+    std::printf("[ao] crambin object-space, resolution %d: max |AO(CPU volume) - AO(OpenCL volume)| = %.2e\n", res,
+                worst);
+    EXPECT_LT(worst, 1e-3) << res;
+  }
 }
 
 TEST(RtAo, ParametersAreValidated) {

@@ -16,12 +16,12 @@ uniform vec3 volume_origin;   // local position of the grid's minimum corner
 uniform float voxel_A;
 uniform ivec3 volume_dims;
 uniform float density_scale_g;
+// What is left of the own voxel after the subtraction, below which it counts as holding
+// nothing else (float rounding and the builder's fixed-point units; rt_ao_passes.cpp).
+uniform float own_relative_tolerance;
+uniform float own_absolute_tolerance;
 
 layout(location = 0) out float out_ao;
-
-// Residue below which the own voxel counts as holding nothing else (float rounding of
-// the builder's sum against this fill fraction).
-const float OWN_RELATIVE_TOLERANCE = 1e-5;
 
 void main() {
   ivec2 px = ivec2(gl_FragCoord.xy);
@@ -46,7 +46,7 @@ void main() {
     float d = texelFetch(ao_volume, v, 0).r;
     if (v == own.xyz) {
       float rest = d - own_fill;
-      d = rest > OWN_RELATIVE_TOLERANCE * own_fill ? rest : 0.0;
+      d = rest > own_relative_tolerance * own_fill + own_absolute_tolerance ? rest : 0.0;
     }
     rho += w3.x * w3.y * w3.z * d;
   }

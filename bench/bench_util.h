@@ -1,0 +1,57 @@
+// Small helpers shared by ocular_render_bench's files: clocks, CPU time, load average,
+// peak RSS, JSON-line output.
+#pragma once
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+namespace ocular::bench {
+
+using json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+inline double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Process-wide peak resident set so far, MB.
+inline double peak_rss_MB() {
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_maxrss) / 1024.0;  // kilobytes on Linux
+}
+
+// CPU time of this process (all threads), seconds: robust to other processes' load on
+// a shared machine, unlike wall time (TBB's idle spinning counts, against Ocular).
+inline double process_cpu_s() {
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+inline double loadavg_1m() {
+  double l = kNaN;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &l) != 1) l = kNaN;
+    std::fclose(f);
+  }
+  return l;
+}
+
+inline void emit(const json& j) {
+  std::cout << j.dump() << "\n";
+  std::cout.flush();
+}
+
+// Rounded for readability in the JSON (NaN stays NaN -> null).
+inline double r6(double x) { return std::isfinite(x) ? std::round(x * 1e6) / 1e6 : x; }
+
+}  // namespace ocular::bench
