@@ -22,6 +22,7 @@
 #include "gpu/gl_program.h"
 #include "gpu/rt_renderer.h"
 #include "tests/gpu_test_support.h"
+#include "tests/rt_test_support.h"
 #include "tests/test_paths.h"
 
 namespace ocular {
@@ -29,18 +30,7 @@ namespace {
 
 using gpu::RtRenderer;
 
-#define REQUIRE_GL()                                   \
-  do {                                                 \
-    std::string why_;                                  \
-    bool ok_ = gpu::EglContext::available(&why_);      \
-    OCULAR_REQUIRE_DEVICE(ok_, why_);                  \
-  } while (0)
-
-// One renderer (one context, programs built once) for the whole test program.
-RtRenderer& renderer() {
-  static std::unique_ptr<RtRenderer> r = std::make_unique<RtRenderer>();
-  return *r;
-}
+RtRenderer& renderer() { return test::shared_rt_renderer(); }
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0;

@@ -26,6 +26,7 @@
 #include "gpu/rt_ao_passes.h"
 #include "gpu/rt_renderer.h"
 #include "tests/gpu_test_support.h"
+#include "tests/rt_test_support.h"
 #include "tests/test_paths.h"
 
 namespace ocular {
@@ -34,17 +35,7 @@ namespace {
 using gpu::AoVolume;
 using gpu::RtRenderer;
 
-#define REQUIRE_GL()                                   \
-  do {                                                 \
-    std::string why_;                                  \
-    bool ok_ = gpu::EglContext::available(&why_);      \
-    OCULAR_REQUIRE_DEVICE(ok_, why_);                  \
-  } while (0)
-
-RtRenderer& renderer() {
-  static std::unique_ptr<RtRenderer> r = std::make_unique<RtRenderer>();
-  return *r;
-}
+RtRenderer& renderer() { return test::shared_rt_renderer(); }
 
 constexpr double kPi = 3.14159265358979323846;
 
