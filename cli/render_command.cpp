@@ -205,8 +205,10 @@ int run_render(const RenderArgs& args) {
   if (!png_only) write_exr(frame, args.output);
   write_png(frame, png);
   if (!args.quiet) {
-    for (const auto& kv : frame.metadata)
-      if (kv.first == "ocular:unavailable_aovs") std::fprintf(stderr, "ocular: warning: AOVs not produced: %s\n", kv.second.c_str());
+    // An AOV a backend cannot really produce is said so here and in the file's metadata.
+    auto note = frame.metadata.find("ocular:ao_stderr");
+    if (note != frame.metadata.end() && !frame.ao_stderr.empty())
+      std::fprintf(stderr, "ocular: note: AO_stderr is %s\n", note->second.c_str());
     std::string what = png_only ? png : args.output + ", " + png;
     std::fprintf(stderr, "ocular: wrote %s (%dx%d, %s)\n", what.c_str(), frame.width, frame.height, summary.c_str());
   }
