@@ -33,7 +33,7 @@ void main() {
     vec3 rel = view.eye.xyz - mid;
     if (abs(dot(rel, a)) <= hl * 1.01 && abs(dot(rel, e1)) <= rr * 1.01 && abs(dot(rel, e2)) <= rr * 1.01) {
       vec2 q = gl_VertexID < 4 ? vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1)) : vec2(1.0);
-      gl_Position = vec4(q * 2.0 - 1.0, 0.0, 1.0);
+      gl_Position = vec4(q * 2.0 - 1.0, -1.0, 1.0);  // near plane: never behind the surface
       return;
     }
   }

@@ -2,8 +2,11 @@
 // Sphere glyphs: one screen-aligned quad per sphere (instanced triangle strip of 4
 // vertices, no vertex attributes) that covers the projected sphere. Perspective: the
 // quad lies in the plane through the center perpendicular to the eye->center line, with
-// half size r d / sqrt(d^2 - r^2): exactly the silhouette cone's section there.
-// Orthographic: perpendicular to the view, half size r. The fragment shader ray casts.
+// half size r d / sqrt(d^2 - r^2): exactly the silhouette cone's section there — moved
+// to the sphere's front (the plane tangent at its nearest point, half size
+// r sqrt((d - r)/(d + r))), so the quad's depth never exceeds the surface's and the
+// fragment shader may declare depth_greater (early depth rejection). Orthographic:
+// perpendicular to the view at the sphere's front, half size r. The fragment shader ray casts.
 #include "view.glsl"
 #include "primitives.glsl"
 
@@ -24,7 +27,7 @@ void main() {
   v_prim = gl_InstanceID;
   vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1)) * 2.0 - 1.0;
   if (view_is_ortho()) {
-    vec3 p = c + (view.right.xyz * corner.x + view.up.xyz * corner.y) * (r * MARGIN);
+    vec3 p = c - view.forward.xyz * r + (view.right.xyz * corner.x + view.up.xyz * corner.y) * (r * MARGIN);
     gl_Position = view.view_proj * vec4(p, 1.0);
     return;
   }
@@ -35,7 +38,7 @@ void main() {
     return;
   }
   if (d <= r * 1.0001) {  // eye inside (or on) the sphere: cover the whole image
-    gl_Position = vec4(corner, 0.0, 1.0);
+    gl_Position = vec4(corner, -1.0, 1.0);  // at the near plane: never behind the surface
     return;
   }
   vec3 wn = w / d;
@@ -43,7 +46,7 @@ void main() {
   if (dot(e1, e1) < 1e-8) e1 = cross(wn, view.right.xyz);
   e1 = normalize(e1);
   vec3 e2 = cross(e1, wn);
-  float h = r * d / sqrt((d - r) * (d + r)) * MARGIN;
-  vec3 p = c + (e1 * corner.x + e2 * corner.y) * h;
+  float h = r * sqrt((d - r) / (d + r)) * MARGIN;
+  vec3 p = c - wn * r + (e1 * corner.x + e2 * corner.y) * h;
   gl_Position = view.view_proj * vec4(p, 1.0);
 }
