@@ -2,9 +2,10 @@ add_executable(ocular
   main.cpp
   render_command.cpp
   info_command.cpp
+  compare_command.cpp
   commands.h
   progress_bar.cpp
   progress_bar.h
 )
 target_include_directories(ocular PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(ocular PRIVATE ocular_cpu_ref ocular_gpu ocular_common CLI11::CLI11)
+target_link_libraries(ocular PRIVATE ocular_validate ocular_cpu_ref ocular_gpu ocular_common CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -10,5 +10,6 @@ using Runner = std::function<int()>;
 
 Runner add_render_command(CLI::App& app);
 Runner add_info_command(CLI::App& app);
+Runner add_compare_command(CLI::App& app);
 
 }  // namespace ocular::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "ocular 0.1.0");
   ocular::cli::Runner render = ocular::cli::add_render_command(app);
   ocular::cli::Runner info = ocular::cli::add_info_command(app);
+  ocular::cli::Runner compare = ocular::cli::add_compare_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("render")) return render();
     if (app.got_subcommand("info")) return info();
+    if (app.got_subcommand("compare")) return compare();
     return 2;
   } catch (const ocular::InputError& e) {
     std::fprintf(stderr, "ocular: error: %s\n", e.what());

@@ -6,7 +6,7 @@ foreach(src ${OCULAR_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} test_paths.cpp)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ocular_cpu_ref ocular_gpu ocular_common GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO)
+  target_link_libraries(${name} PRIVATE ocular_validate ocular_cpu_ref ocular_gpu ocular_common GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::OIIO)
   target_compile_definitions(${name} PRIVATE
     OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     OCULAR_BINARY="$<TARGET_FILE:ocular>")

@@ -1,0 +1,99 @@
+// `ocular compare A.exr B.exr [--report DIR] [--json]`: the validation metrics for any two
+// images (A is the reference: its AO_stderr, if any, enters the Z-test). Metrics that need
+// a channel either image lacks are null.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "common/error.h"
+#include "common/image_io.h"
+#include "validate/flip.h"
+#include "validate/image_metrics.h"
+#include "validate/metrics_json.h"
+
+namespace ocular::cli {
+
+namespace {
+
+struct CompareArgs {
+  std::string a, b;
+  std::string report_dir;
+  bool json = false;
+  int band_px = 1;
+  double alpha = 0.01;
+};
+
+std::vector<float> rgb_of(const Frame& f) {
+  std::vector<float> rgb(f.pixel_count() * 3);
+  for (size_t p = 0; p < f.pixel_count(); ++p)
+    for (int c = 0; c < 3; ++c) rgb[3 * p + size_t(c)] = f.rgba[4 * p + size_t(c)];
+  return rgb;
+}
+
+// Writes `text` to `path` through a temporary name in the same folder.
+void write_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw InputError("cannot write " + tmp);
+    bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    ok = (std::fclose(f) == 0) && ok;
+    if (!ok) {
+      std::remove(tmp.c_str());
+      throw DeviceError("writing " + tmp + " failed");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw DeviceError("cannot rename " + tmp + " to " + path);
+  }
+}
+
+int run_compare(const CompareArgs& args) {
+  Frame a = read_exr(args.a);
+  Frame b = read_exr(args.b);
+  if (a.width != b.width || a.height != b.height)
+    throw InputError("compare: " + args.a + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) + " but " +
+                     args.b + " is " + std::to_string(b.width) + "x" + std::to_string(b.height));
+  validate::CompareOptions opt;
+  opt.silhouette_band_px = args.band_px;
+  opt.z_alpha = args.alpha;
+  validate::ImageMetrics m = validate::compare_frames(a, b, opt);
+  validate::FlipResult flip = validate::compute_flip(rgb_of(a), rgb_of(b), a.width, a.height);
+  nlohmann::json metrics = validate::metrics_to_json(m, flip.mean);
+  if (!args.report_dir.empty()) {
+    if (!std::filesystem::is_directory(args.report_dir))
+      throw InputError("--report " + args.report_dir + ": no such folder");
+    nlohmann::json report = {{"reference", args.a}, {"test", args.b},
+                             {"options", {{"silhouette_band_px", args.band_px}, {"z_alpha", args.alpha}}},
+                             {"metrics", metrics}};
+    write_atomically(args.report_dir + "/report.json", report.dump(2) + "\n");
+  }
+  if (args.json) {
+    std::printf("%s\n", metrics.dump().c_str());
+  } else {
+    for (auto it = metrics.begin(); it != metrics.end(); ++it)
+      std::printf("%-22s %s\n", it.key().c_str(), it.value().dump().c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+Runner add_compare_command(CLI::App& app) {
+  auto args = std::make_shared<CompareArgs>();
+  CLI::App* cmd = app.add_subcommand("compare", "Validation metrics between two EXR images (A = reference)");
+  cmd->add_option("a", args->a, "Reference image (.exr)")->required();
+  cmd->add_option("b", args->b, "Image to compare (.exr)")->required();
+  cmd->add_option("--report", args->report_dir, "Write DIR/report.json");
+  cmd->add_flag("--json", args->json, "Print the metrics object as one JSON line");
+  cmd->add_option("--band", args->band_px, "Silhouette band excluded from the masks, pixels")->capture_default_str();
+  cmd->add_option("--alpha", args->alpha, "Z-test false-discovery rate (Benjamini-Hochberg)")->capture_default_str();
+  return [args] { return run_compare(*args); };
+}
+
+}  // namespace ocular::cli
