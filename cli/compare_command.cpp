@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/image_io.h"
 #include "validate/flip.h"
@@ -34,25 +35,6 @@ std::vector<float> rgb_of(const Frame& f) {
   return rgb;
 }
 
-// Writes `text` to `path` through a temporary name in the same folder.
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw InputError("cannot write " + tmp);
-    bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    ok = (std::fclose(f) == 0) && ok;
-    if (!ok) {
-      std::remove(tmp.c_str());
-      throw DeviceError("writing " + tmp + " failed");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw DeviceError("cannot rename " + tmp + " to " + path);
-  }
-}
-
 int run_compare(const CompareArgs& args) {
   Frame a = read_exr(args.a);
   Frame b = read_exr(args.b);
@@ -71,7 +53,7 @@ int run_compare(const CompareArgs& args) {
     nlohmann::json report = {{"reference", args.a}, {"test", args.b},
                              {"options", {{"silhouette_band_px", args.band_px}, {"z_alpha", args.alpha}}},
                              {"metrics", metrics}};
-    write_atomically(args.report_dir + "/report.json", report.dump(2) + "\n");
+    write_text_file_atomically(args.report_dir + "/report.json", report.dump(2) + "\n");
   }
   if (args.json) {
     std::printf("%s\n", metrics.dump().c_str());

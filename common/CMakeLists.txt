@@ -1,4 +1,5 @@
 add_library(ocular_common STATIC
+  atomic_file.cpp
   bonds.cpp
   camera.cpp
   color.cpp

@@ -2,13 +2,10 @@
 // and docs/aovs.md), and EXR input back into a Frame.
 #include "common/image_io.h"
 
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -18,6 +15,7 @@
 #include <map>
 #include <memory>
 
+#include "common/atomic_file.h"
 #include "common/color.h"
 #include "common/error.h"
 
@@ -71,56 +69,25 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-fs::path output_folder(const std::string& path, const char* ext) {
+void check_output_path(const std::string& path, const char* ext) {
   if (lower_extension(path) != ext) throw InputError(path + ": expected a file name ending in " + ext);
   fs::path parent = fs::path(path).parent_path();
   if (parent.empty()) parent = ".";
   std::error_code ec;
   if (!fs::is_directory(parent, ec))
     throw InputError(path + ": output folder \"" + parent.string() + "\" does not exist");
-  return parent;
 }
 
 // ---- atomic write ----------------------------------------------------------------
 
-// Removes the temporary file unless the write was committed.
-struct TempFile {
-  std::string path;
-  bool committed = false;
-  ~TempFile() {
-    if (!committed) std::remove(path.c_str());
-  }
-};
-
-std::string temp_name(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  fs::path p(path);
-  std::string name = p.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                     std::to_string(counter++) + p.extension().string();
-  return (p.parent_path() / name).string();
-}
-
-void sync_file(const std::string& path, bool directory) {
-  int fd = ::open(path.c_str(), O_RDONLY | (directory ? O_DIRECTORY : 0));
-  if (fd < 0) {
-    if (directory) return;
-    throw DeviceError(path + ": cannot reopen to sync: " + std::strerror(errno));
-  }
-  int rc = ::fsync(fd);
-  int err = errno;
-  ::close(fd);
-  if (rc != 0 && !directory) throw DeviceError(path + ": fsync failed: " + std::strerror(err));
-}
-
 // fill(y0, y1, buffer) writes rows [y0, y1) as interleaved channels of type T.
 template <typename T, typename Fill>
-void write_atomic(const std::string& path, const fs::path& folder, const char* format,
-                  const OIIO::ImageSpec& spec, Fill fill) {
-  TempFile tmp{temp_name(path)};
+void write_atomic(const std::string& path, const char* format, const OIIO::ImageSpec& spec, Fill fill) {
+  AtomicFile file(path);
   auto out = OIIO::ImageOutput::create(format);
   if (!out) throw DeviceError(path + ": OpenImageIO has no " + format + " writer: " + OIIO::geterror());
-  if (!out->open(tmp.path, spec))
-    throw DeviceError(path + ": cannot write " + tmp.path + ": " + out->geterror());
+  if (!out->open(file.temp_path(), spec))
+    throw DeviceError(path + ": cannot write " + file.temp_path() + ": " + out->geterror());
   std::vector<T> rows;
   for (int y0 = 0; y0 < spec.height; y0 += ROWS_PER_CHUNK) {
     const int y1 = std::min(y0 + ROWS_PER_CHUNK, spec.height);
@@ -129,16 +96,12 @@ void write_atomic(const std::string& path, const fs::path& folder, const char* f
     if (!out->write_scanlines(y0, y1, 0, spec.format, rows.data())) {
       std::string err = out->geterror();
       out->close();
-      throw DeviceError(path + ": cannot write " + tmp.path + ": " + err);
+      throw DeviceError(path + ": cannot write " + file.temp_path() + ": " + err);
     }
   }
-  if (!out->close()) throw DeviceError(path + ": cannot write " + tmp.path + ": " + out->geterror());
+  if (!out->close()) throw DeviceError(path + ": cannot write " + file.temp_path() + ": " + out->geterror());
   out.reset();
-  sync_file(tmp.path, false);
-  if (std::rename(tmp.path.c_str(), path.c_str()) != 0)
-    throw DeviceError(path + ": cannot replace it with " + tmp.path + ": " + std::strerror(errno));
-  tmp.committed = true;
-  sync_file(folder.string(), true);
+  file.commit();
 }
 
 // One channel of the EXR: where its values come from.
@@ -189,7 +152,7 @@ std::vector<std::string> exr_channel_names(const Frame& frame) {
 }
 
 void write_exr(const Frame& frame, const std::string& path) {
-  const fs::path folder = output_folder(path, ".exr");
+  check_output_path(path, ".exr");
   check_frame(frame, path);
   std::vector<std::string> names;
   std::vector<ChannelSource> sources;
@@ -202,7 +165,7 @@ void write_exr(const Frame& frame, const std::string& path) {
   spec.attribute("oiio:ColorSpace", "Linear");
   for (const auto& kv : frame.metadata) spec.attribute(kv.first, kv.second);
   const size_t w = size_t(frame.width);
-  write_atomic<float>(path, folder, "openexr", spec, [&](int y0, int y1, float* out) {
+  write_atomic<float>(path, "openexr", spec, [&](int y0, int y1, float* out) {
     for (size_t p = size_t(y0) * w; p < size_t(y1) * w; ++p) {
       for (const ChannelSource& c : sources) {
         const size_t k = p * size_t(c.stride) + size_t(c.offset);
@@ -213,13 +176,13 @@ void write_exr(const Frame& frame, const std::string& path) {
 }
 
 void write_png(const Frame& frame, const std::string& path) {
-  const fs::path folder = output_folder(path, ".png");
+  check_output_path(path, ".png");
   check_frame(frame, path);
   OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
   for (const auto& kv : frame.metadata) spec.attribute(kv.first, kv.second);
   const size_t w = size_t(frame.width);
-  write_atomic<uint8_t>(path, folder, "png", spec, [&](int y0, int y1, uint8_t* out) {
+  write_atomic<uint8_t>(path, "png", spec, [&](int y0, int y1, uint8_t* out) {
     for (size_t p = size_t(y0) * w; p < size_t(y1) * w; ++p)
       for (size_t c = 0; c < 3; ++c) *out++ = to_srgb8(frame.rgba[4 * p + c]);
   });

@@ -7,16 +7,6 @@
 
 namespace ocular {
 
-double ao_visibility_sample(const EmbreeScene& scene, const Vec3d& p, const Vec3d& n, double max_distance_A,
-                            uint64_t seed, uint64_t stream, uint32_t sample_index, uint32_t dim_pair) {
-  Sample2 u = sample_2d(seed, stream, sample_index, dim_pair);
-  Vec3d w = to_world(sample_cosine_hemisphere(u.u, u.v), n);
-  double eps = scene.ray_epsilon(p);
-  // Leave the surface along the normal; the occlusion range is measured from p.
-  Vec3d origin = p + n * eps;
-  return scene.occluded(origin, w, 0.0, max_distance_A) ? 0.0 : 1.0;
-}
-
 double ao_visibility_fraction(const EmbreeScene& scene, const Vec3d& p, const Vec3d& n, double max_distance_A,
                               const SampleStream2D& stream, uint32_t first_index, uint32_t count) {
   Vec3d t, b;
@@ -36,9 +26,10 @@ AoEstimate estimate_ao(const EmbreeScene& scene, const Vec3d& p, const Vec3d& n,
                        double max_distance_A, uint64_t seed, uint64_t stream) {
   AoEstimate e;
   if (samples == 0) return e;
+  const SampleStream2D directions(seed, stream, 1);
   double sum = 0, sum2 = 0;
   for (uint32_t i = 0; i < samples; ++i) {
-    double v = ao_visibility_sample(scene, p, n, max_distance_A, seed, stream, i, 1);
+    double v = ao_visibility_fraction(scene, p, n, max_distance_A, directions, i, 1);
     sum += v;
     sum2 += v * v;
   }

@@ -18,11 +18,6 @@ struct AoEstimate {
   uint32_t samples = 0;
 };
 
-// One visibility sample: is direction number `sample_index` (of the low-discrepancy
-// stream `stream`) from p unoccluded within max_distance_A? Returns 1 or 0.
-double ao_visibility_sample(const EmbreeScene& scene, const Vec3d& p, const Vec3d& n, double max_distance_A,
-                            uint64_t seed, uint64_t stream, uint32_t sample_index, uint32_t dim_pair);
-
 // The unoccluded fraction of `count` directions at (p, n): directions number
 // first_index .. first_index + count - 1 of `stream` (one basis for all of them).
 double ao_visibility_fraction(const EmbreeScene& scene, const Vec3d& p, const Vec3d& n, double max_distance_A,
