@@ -3,6 +3,7 @@ add_executable(ocular
   render_command.cpp
   info_command.cpp
   compare_command.cpp
+  validate_command.cpp
   commands.h
   progress_bar.cpp
   progress_bar.h

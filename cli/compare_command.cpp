@@ -28,13 +28,6 @@ struct CompareArgs {
   double alpha = 0.01;
 };
 
-std::vector<float> rgb_of(const Frame& f) {
-  std::vector<float> rgb(f.pixel_count() * 3);
-  for (size_t p = 0; p < f.pixel_count(); ++p)
-    for (int c = 0; c < 3; ++c) rgb[3 * p + size_t(c)] = f.rgba[4 * p + size_t(c)];
-  return rgb;
-}
-
 int run_compare(const CompareArgs& args) {
   Frame a = read_exr(args.a);
   Frame b = read_exr(args.b);
@@ -45,7 +38,7 @@ int run_compare(const CompareArgs& args) {
   opt.silhouette_band_px = args.band_px;
   opt.z_alpha = args.alpha;
   validate::ImageMetrics m = validate::compare_frames(a, b, opt);
-  validate::FlipResult flip = validate::compute_flip(rgb_of(a), rgb_of(b), a.width, a.height);
+  validate::FlipResult flip = validate::compute_flip(a, b);
   nlohmann::json metrics = validate::metrics_to_json(m, flip.mean);
   if (!args.report_dir.empty()) {
     if (!std::filesystem::is_directory(args.report_dir))

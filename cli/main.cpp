@@ -1,7 +1,7 @@
 // `ocular`: a thin main over the libraries. Libraries throw typed exceptions; only
 // here do they become one-line messages and exit codes:
 //   0 success, 1 bad input (InputError), 2 usage error, 3 device/library failure,
-//   4 any other failure.
+//   4 any other failure, 5 validation bounds violated (`ocular validate`).
 #include <cstdio>
 #include <exception>
 
@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   ocular::cli::Runner render = ocular::cli::add_render_command(app);
   ocular::cli::Runner info = ocular::cli::add_info_command(app);
   ocular::cli::Runner compare = ocular::cli::add_compare_command(app);
+  ocular::cli::Runner validate = ocular::cli::add_validate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return render();
     if (app.got_subcommand("info")) return info();
     if (app.got_subcommand("compare")) return compare();
+    if (app.got_subcommand("validate")) return validate();
     return 2;
   } catch (const ocular::InputError& e) {
     std::fprintf(stderr, "ocular: error: %s\n", e.what());

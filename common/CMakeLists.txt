@@ -8,6 +8,7 @@ add_library(ocular_common STATIC
   element_data.cpp
   frame.cpp
   image_io.cpp
+  metric_names.cpp
   representation.cpp
   scene.cpp
   scene_json.cpp

@@ -126,6 +126,37 @@ struct AovRequest {
   bool atom_id = true;    // atom_id
 };
 
+// What `ocular validate` does with the scene (its "validate" block): which real-time AO
+// methods to compare with the reference, how far to converge the reference, the
+// comparison options, and the expected bounds on the metrics (docs/report-format.md;
+// the metric names are in common/metric_names.h).
+//
+// A bound on one metric of the report: min <= value <= max (either side may be open).
+// `method` is the AO method it applies to, or "all" for every method of the scene.
+// `where` is the JSON path it came from, for messages ("$.validate.expect.object.ao_mae").
+struct MetricBound {
+  std::string method = "all";
+  std::string metric;
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  std::string where;
+};
+
+struct ValidationSpec {
+  std::string name;  // report name; "" = the scene file's name without folder and extension
+  // Real-time AO methods compared with the reference (each rendered by `rt`).
+  std::vector<AoMethod> ao_methods{AoMethod::Object, AoMethod::Screen, AoMethod::Darkening, AoMethod::None};
+  // Reference: progressive passes until every covered pixel's AO standard error is at
+  // most target_error, or max_spp samples per pixel, whichever comes first.
+  double ref_target_error = 0.02;
+  int ref_max_spp = 1024;
+  int ref_ao_rays_per_sample = 8;
+  // Comparison (validate/image_metrics.h CompareOptions).
+  int silhouette_band_px = 1;
+  double z_alpha = 0.01;
+  std::vector<MetricBound> expect;
+};
+
 struct Scene {
   std::string base_dir;            // folder of the scene file (structure paths are relative to it)
   std::vector<StructureSource> structures;
@@ -137,6 +168,7 @@ struct Scene {
   AoSpec ao;
   RenderSpec render;
   AovRequest aovs;
+  ValidationSpec validation;
 };
 
 }  // namespace ocular

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/metric_names.h"
 #include "common/strict_json.h"
 
 namespace ocular {
@@ -209,6 +210,75 @@ Json color_json(const ColorSpec& c) {
   return j;
 }
 
+const std::vector<std::string> RT_AO_NAMES = {"object", "screen", "darkening", "none"};
+
+MetricBound parse_bound(const Node& n, const std::string& method, const std::string& metric) {
+  expect_object(n);
+  check_keys(n, {"min", "max"});
+  MetricBound b;
+  b.method = method;
+  b.metric = metric;
+  b.where = n.path;
+  auto lo = opt(n, "min"), hi = opt(n, "max");
+  if (!lo && !hi) n.fail("a bound needs \"min\", \"max\" or both");
+  if (lo) b.min = get_number(*lo);
+  if (hi) b.max = get_number(*hi);
+  if (lo && hi && !(b.min <= b.max))
+    hi->fail("must be at least \"min\" (" + format_number(b.min) + "), got " + describe(hi->j));
+  return b;
+}
+
+ValidationSpec parse_validation(const Node& n) {
+  check_keys(n, {"name", "ao_methods", "reference", "compare", "expect"});
+  ValidationSpec v;
+  if (auto k = opt(n, "name")) v.name = get_nonempty_string(*k);
+  if (auto k = opt(n, "ao_methods")) {
+    expect_array(*k);
+    if (k->j.empty()) k->fail("at least one AO method is required (leave the key out for all four)");
+    v.ao_methods.clear();
+    for (size_t i = 0; i < k->j.size(); ++i) {
+      Node e = element(*k, i);
+      if (e.j.is_string() && e.j.get<std::string>() == "ray")
+        e.fail("\"ray\" is the reference's own AO, which every method is compared with; list real-time methods: " +
+               quoted_list(RT_AO_NAMES));
+      AoMethod m;
+      parse_ao_method(RT_AO_NAMES[get_choice(e, RT_AO_NAMES, "real-time AO method")], &m);
+      for (AoMethod seen : v.ao_methods)
+        if (seen == m) e.fail("listed twice");
+      v.ao_methods.push_back(m);
+    }
+  }
+  if (auto c = opt(n, "reference")) {
+    check_keys(*c, {"target_error", "max_spp", "ao_rays_per_sample"});
+    if (auto k = opt(*c, "target_error")) v.ref_target_error = get_at_least(*k, 0);
+    if (auto k = opt(*c, "max_spp")) v.ref_max_spp = int(get_integer(*k, 1, 1 << 20));
+    if (auto k = opt(*c, "ao_rays_per_sample")) v.ref_ao_rays_per_sample = int(get_integer(*k, 1, 4096));
+  }
+  if (auto c = opt(n, "compare")) {
+    check_keys(*c, {"silhouette_band_px", "z_alpha"});
+    if (auto k = opt(*c, "silhouette_band_px")) v.silhouette_band_px = int(get_integer(*k, 0, 64));
+    if (auto k = opt(*c, "z_alpha")) {
+      v.z_alpha = get_number(*k);
+      if (!(v.z_alpha > 0 && v.z_alpha < 1)) k->fail("must be in (0, 1), got " + describe(k->j));
+    }
+  }
+  if (auto c = opt(n, "expect")) {
+    expect_object(*c);
+    std::vector<std::string> groups = {"all"};
+    for (AoMethod m : v.ao_methods) groups.push_back(to_string(m));
+    check_keys(*c, groups);
+    for (const std::string& g : groups) {
+      auto group = opt(*c, g);
+      if (!group) continue;
+      expect_object(*group);
+      check_keys(*group, validation_metric_names());
+      for (const std::string& metric : validation_metric_names())
+        if (auto b = opt(*group, metric)) v.expect.push_back(parse_bound(*b, g, metric));
+    }
+  }
+  return v;
+}
+
 }  // namespace
 
 Scene parse_scene_json(const std::string& text, const std::string& file_for_messages,
@@ -216,7 +286,7 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
   const Json root = parse_text(text, file_for_messages);
   const Node n{root, "$", file_for_messages};
   check_keys(
-      n, {"structures", "representations", "camera", "lights", "material", "image", "ao", "render", "aovs"});
+      n, {"structures", "representations", "camera", "lights", "material", "image", "ao", "render", "aovs", "validate"});
   Scene s;
   s.base_dir = absolute_dir(base_dir);
 
@@ -284,6 +354,7 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
     if (auto k = opt(*c, "seed")) s.render.seed = get_uint64(*k);
   }
   if (auto c = opt(n, "aovs")) s.aovs = parse_aovs(*c);
+  if (auto c = opt(n, "validate")) s.validation = parse_validation(*c);
   return s;
 }
 
@@ -361,6 +432,23 @@ std::string scene_to_json(const Scene& s) {
   for (size_t i = 0; i < AOV_NAMES.size(); ++i)
     if (flags[i]) aovs.push_back(AOV_NAMES[i]);
   j["aovs"] = aovs;
+  const ValidationSpec& v = s.validation;
+  Json val;
+  if (!v.name.empty()) val["name"] = v.name;
+  val["ao_methods"] = Json::array();
+  for (AoMethod m : v.ao_methods) val["ao_methods"].push_back(to_string(m));
+  val["reference"] = {{"target_error", v.ref_target_error},
+                      {"max_spp", v.ref_max_spp},
+                      {"ao_rays_per_sample", v.ref_ao_rays_per_sample}};
+  val["compare"] = {{"silhouette_band_px", v.silhouette_band_px}, {"z_alpha", v.z_alpha}};
+  Json expect = Json::object();
+  for (const MetricBound& b : v.expect) {
+    Json& bound = expect[b.method][b.metric];
+    if (std::isfinite(b.min)) bound["min"] = b.min;
+    if (std::isfinite(b.max)) bound["max"] = b.max;
+  }
+  val["expect"] = expect;
+  j["validate"] = val;
   return j.dump(2) + "\n";
 }
 

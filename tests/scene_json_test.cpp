@@ -61,6 +61,11 @@ auto fields(const Scene& s) {
                          s.render.target_error, s.render.time_budget_s, s.render.seed, v.depth, v.normal, v.ao,
                          v.albedo, v.atom_id);
 }
+auto fields(const MetricBound& b) { return std::make_tuple(b.method, b.metric, b.min, b.max); }
+auto fields(const ValidationSpec& v) {
+  return std::make_tuple(v.name, v.ao_methods, v.ref_target_error, v.ref_max_spp, v.ref_ao_rays_per_sample,
+                         v.silhouette_band_px, v.z_alpha);
+}
 template <typename T>
 void expect_same_items(const std::vector<T>& a, const std::vector<T>& b) {
   ASSERT_EQ(a.size(), b.size());
@@ -73,6 +78,8 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(fields(a.camera), fields(b.camera));
   expect_same_items(a.lights, b.lights);
   EXPECT_EQ(fields(a), fields(b));
+  EXPECT_EQ(fields(a.validation), fields(b.validation));
+  expect_same_items(a.validation.expect, b.validation.expect);
 }
 
 const char* FULL = R"({
@@ -216,7 +223,7 @@ TEST(SceneJson, UnknownKeysSuggestTheNearestKnownKey) {
             "scene.json: $.material.Ambient: unknown key (did you mean \"ambient\"?)");
   EXPECT_EQ(error_of(with(R"(, "zzzzzz": 1)")),
             "scene.json: $.zzzzzz: unknown key (known keys: \"structures\", \"representations\", \"camera\", "
-            "\"lights\", \"material\", \"image\", \"ao\", \"render\", \"aovs\")");
+            "\"lights\", \"material\", \"image\", \"ao\", \"render\", \"aovs\", \"validate\")");
   EXPECT_EQ(error_of(with(R"(, "render": {"my key": 1})")),
             "scene.json: $.render[\"my key\"]: unknown key (known keys: \"spp\", \"ao_rays_per_sample\", \"target_error\", "
             "\"time_budget_s\", \"seed\")");
@@ -454,6 +461,9 @@ TEST(SceneJson, DocumentedExamplesParse) {
 TEST(SceneJson, RoundTrip) {
   for (const std::string& text :
        {std::string(FULL), std::string(R"({"structures": ["a.pdb"]})"),
+        with(R"(, "validate": {"name": "v", "ao_methods": ["screen", "none"], "reference": {"max_spp": 7},
+                 "expect": {"all": {"coverage_iou": {"min": 0.5}},
+                            "screen": {"ao_mae": {"max": 0.25}, "ao_bias": {"min": -0.1, "max": 0.1}}}})"),
         with(R"(, "camera": {"auto_frame": true, "view_direction": [1, 1, 0], "up": [0, 0, 1]},
                  "representations": [{"type": "sas", "color": {"scheme": "bfactor", "min": 3}}],
                  "ao": {"max_distance_A": null})")}) {
@@ -527,6 +537,98 @@ TEST(SceneNames, RoundTrip) {
   EXPECT_STREQ(to_string(ColorScheme::ResidueIndex), "residue");
   EXPECT_FALSE(parse_repr_type("Spacefill", nullptr));
   EXPECT_FALSE(parse_color_scheme("", nullptr));
+}
+
+}  // namespace
+}  // namespace ocular
+
+namespace ocular {
+namespace {
+
+TEST(SceneJsonValidate, DefaultsWhenLeftOut) {
+  const ValidationSpec v = parse(with("")).validation;
+  EXPECT_EQ(v.name, "");
+  EXPECT_EQ(v.ao_methods,
+            (std::vector<AoMethod>{AoMethod::Object, AoMethod::Screen, AoMethod::Darkening, AoMethod::None}));
+  EXPECT_EQ(v.ref_target_error, 0.02);
+  EXPECT_EQ(v.ref_max_spp, 1024);
+  EXPECT_EQ(v.ref_ao_rays_per_sample, 8);
+  EXPECT_EQ(v.silhouette_band_px, 1);
+  EXPECT_EQ(v.z_alpha, 0.01);
+  EXPECT_TRUE(v.expect.empty());
+}
+
+TEST(SceneJsonValidate, Values) {
+  const ValidationSpec v = parse(with(R"(, "validate": {
+      "name": "n1", "ao_methods": ["darkening", "object"],
+      "reference": {"target_error": 0.005, "max_spp": 4096, "ao_rays_per_sample": 2},
+      "compare": {"silhouette_band_px": 0, "z_alpha": 0.05},
+      "expect": {"all": {"depth_mae_A": {"max": 0.001}}, "object": {"ao_pearson": {"min": 0.8, "max": 1}}}})"))
+                                .validation;
+  EXPECT_EQ(v.name, "n1");
+  EXPECT_EQ(v.ao_methods, (std::vector<AoMethod>{AoMethod::Darkening, AoMethod::Object}));
+  EXPECT_EQ(v.ref_target_error, 0.005);
+  EXPECT_EQ(v.ref_max_spp, 4096);
+  EXPECT_EQ(v.ref_ao_rays_per_sample, 2);
+  EXPECT_EQ(v.silhouette_band_px, 0);
+  EXPECT_EQ(v.z_alpha, 0.05);
+  ASSERT_EQ(v.expect.size(), 2u);
+  EXPECT_EQ(v.expect[0].method, "all");
+  EXPECT_EQ(v.expect[0].metric, "depth_mae_A");
+  EXPECT_EQ(v.expect[0].min, -HUGE_VAL);
+  EXPECT_EQ(v.expect[0].max, 0.001);
+  EXPECT_EQ(v.expect[0].where, "$.validate.expect.all.depth_mae_A");
+  EXPECT_EQ(v.expect[1].method, "object");
+  EXPECT_EQ(v.expect[1].metric, "ao_pearson");
+  EXPECT_EQ(v.expect[1].min, 0.8);
+  EXPECT_EQ(v.expect[1].max, 1.0);
+}
+
+TEST(SceneJsonValidate, Errors) {
+  auto err = [](const std::string& block) { return error_of(with(R"(, "validate": )" + block)); };
+  EXPECT_EQ(err(R"({"ao_methods": ["ray"]})"),
+            "scene.json: $.validate.ao_methods[0]: \"ray\" is the reference's own AO, which every method is "
+            "compared with; list real-time methods: \"object\", \"screen\", \"darkening\", \"none\"");
+  EXPECT_NE(err(R"({"ao_methods": ["objekt"]})").find("did you mean \"object\""), std::string::npos);
+  EXPECT_EQ(err(R"({"ao_methods": ["none", "none"]})"), "scene.json: $.validate.ao_methods[1]: listed twice");
+  EXPECT_NE(err(R"({"ao_methods": []})").find("at least one AO method"), std::string::npos);
+  EXPECT_NE(err(R"({"expect": {"all": {"ao_mea": {"max": 1}}}})").find("did you mean \"ao_mae\""), std::string::npos);
+  EXPECT_NE(err(R"({"ao_methods": ["object"], "expect": {"screen": {"ao_mae": {"max": 1}}}})")
+                .find("$.validate.expect"),
+            std::string::npos);
+  EXPECT_EQ(err(R"({"expect": {"all": {"ao_mae": {}}}})"),
+            "scene.json: $.validate.expect.all.ao_mae: a bound needs \"min\", \"max\" or both");
+  EXPECT_EQ(err(R"({"expect": {"all": {"ao_mae": {"min": 2, "max": 1}}}})"),
+            "scene.json: $.validate.expect.all.ao_mae.max: must be at least \"min\" (2), got 1");
+  EXPECT_NE(err(R"({"expect": {"all": {"ao_mae": {"max": "1"}}}})").find("$.validate.expect.all.ao_mae.max"),
+            std::string::npos);
+  EXPECT_NE(err(R"({"compare": {"z_alpha": 1}})").find("must be in (0, 1)"), std::string::npos);
+  EXPECT_NE(err(R"({"reference": {"max_spp": 0}})").find("$.validate.reference.max_spp"), std::string::npos);
+  EXPECT_NE(err(R"({"referense": {}})").find("did you mean \"reference\""), std::string::npos);
+}
+
+// The validation suite: every scene parses, names itself, finds its structures, and
+// bounds every AO method it lists (a scene without bounds could never fail CI).
+TEST(SceneJsonValidate, SuiteScenesAreComplete) {
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::scenes_dir() + "/validation")) {
+    if (entry.path().extension() != ".json") continue;
+    ++scenes;
+    SCOPED_TRACE(entry.path().string());
+    const Scene s = load_scene_file(entry.path().string());
+    EXPECT_EQ(s.validation.name, entry.path().stem().string());
+    for (const StructureSource& src : s.structures) EXPECT_TRUE(test::file_exists(src.path)) << src.path;
+    for (AoMethod m : s.validation.ao_methods) {
+      int own = 0, ao_bounds = 0;
+      for (const MetricBound& b : s.validation.expect) {
+        if (b.method == to_string(m)) ++own;
+        if ((b.method == to_string(m) || b.method == "all") && b.metric.rfind("ao_", 0) == 0) ++ao_bounds;
+      }
+      EXPECT_GE(own, 1) << to_string(m);
+      EXPECT_GE(ao_bounds, 1) << to_string(m);
+    }
+  }
+  EXPECT_GE(scenes, 6);
 }
 
 }  // namespace

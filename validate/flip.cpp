@@ -310,4 +310,20 @@ FlipResult compute_flip(const std::vector<float>& a_linear_rgb, const std::vecto
   return res;
 }
 
+namespace {
+std::vector<float> rgb_of(const Frame& f) {
+  std::vector<float> rgb(f.pixel_count() * 3);
+  for (size_t p = 0; p < f.pixel_count(); ++p)
+    for (size_t c = 0; c < 3; ++c) rgb[3 * p + c] = f.rgba[4 * p + c];
+  return rgb;
+}
+}  // namespace
+
+FlipResult compute_flip(const Frame& a, const Frame& b, double ppd) {
+  if (a.width != b.width || a.height != b.height) throw InputError("compute_flip: the frames differ in size");
+  if (a.rgba.size() != 4 * a.pixel_count() || b.rgba.size() != 4 * b.pixel_count())
+    throw InputError("compute_flip: a frame's rgba plane has the wrong size");
+  return compute_flip(rgb_of(a), rgb_of(b), a.width, a.height, ppd);
+}
+
 }  // namespace ocular::validate

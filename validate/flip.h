@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "common/frame.h"
+
 namespace ocular::validate {
 
 struct FlipResult {
@@ -21,5 +23,8 @@ struct FlipResult {
 // Throws InputError on bad sizes or a non-positive / non-finite ppd.
 FlipResult compute_flip(const std::vector<float>& a_linear_rgb, const std::vector<float>& b_linear_rgb,
                         int width, int height, double ppd = 67.02);
+
+// The same on the color planes of two frames of one size.
+FlipResult compute_flip(const Frame& a, const Frame& b, double ppd = 67.02);
 
 }  // namespace ocular::validate

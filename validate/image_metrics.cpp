@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -185,6 +186,38 @@ std::vector<uint8_t> silhouette_band(const Frame& a, const Frame& b, int band_px
   return band;
 }
 
+DifferenceMaps difference_maps(const Frame& ref, const Frame& test, int band_px) {
+  const std::vector<uint8_t> band = silhouette_band(ref, test, band_px);
+  const size_t n = ref.pixel_count();
+  const std::vector<uint8_t> ca = coverage(ref), cb = coverage(test);
+  DifferenceMaps d;
+  d.width = ref.width;
+  d.height = ref.height;
+  d.compared.assign(n, 0);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const bool depth = !ref.z.empty() && !test.z.empty();
+  const bool normals = !ref.normal.empty() && !test.normal.empty();
+  const bool ao = !ref.ao.empty() && !test.ao.empty();
+  if (depth) d.depth_abs_A.assign(n, nan);
+  if (normals) d.normal_deg.assign(n, nan);
+  if (ao) d.ao_diff.assign(n, nan);
+  for (size_t p = 0; p < n; ++p) {
+    if (band[p] || !ca[p] || !cb[p]) continue;
+    d.compared[p] = 1;
+    if (depth && std::isfinite(ref.z[p]) && std::isfinite(test.z[p]))
+      d.depth_abs_A[p] = float(std::abs(double(test.z[p]) - double(ref.z[p])));
+    if (normals) {
+      const double ax = ref.normal[3 * p], ay = ref.normal[3 * p + 1], az = ref.normal[3 * p + 2];
+      const double bx = test.normal[3 * p], by = test.normal[3 * p + 1], bz = test.normal[3 * p + 2];
+      const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+      d.normal_deg[p] = float(std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz) *
+                              180.0 / PI);
+    }
+    if (ao) d.ao_diff[p] = float(double(test.ao[p]) - double(ref.ao[p]));
+  }
+  return d;
+}
+
 ImageMetrics compare_frames(const Frame& ref, const Frame& test, const CompareOptions& opt) {
   check_pair(ref, test);
   if (opt.silhouette_band_px < 0) throw InputError("compare: silhouette band must be >= 0 pixels");
@@ -214,13 +247,13 @@ ImageMetrics compare_frames(const Frame& ref, const Frame& test, const CompareOp
   m.only_in_ref_px = double(only_ref);
   m.only_in_test_px = double(only_test);
 
-  if (!ref.z.empty() && !test.z.empty()) {
+  // Per-pixel differences (depth to 1e-7 relative in float: far below any tolerance).
+  const DifferenceMaps maps = difference_maps(ref, test, opt.silhouette_band_px);
+  if (!maps.depth_abs_A.empty()) {
     std::vector<double> d;
     d.reserve(compared.size());
-    for (size_t p : compared) {
-      const double za = ref.z[p], zb = test.z[p];
-      if (std::isfinite(za) && std::isfinite(zb)) d.push_back(std::abs(zb - za));
-    }
+    for (size_t p : compared)
+      if (std::isfinite(maps.depth_abs_A[p])) d.push_back(maps.depth_abs_A[p]);
     if (!d.empty()) {
       std::sort(d.begin(), d.end());
       m.depth_mae_A = std::accumulate(d.begin(), d.end(), 0.0) / double(d.size());
@@ -231,23 +264,16 @@ ImageMetrics compare_frames(const Frame& ref, const Frame& test, const CompareOp
     }
   }
 
-  if (!ref.normal.empty() && !test.normal.empty() && !compared.empty()) {
+  if (!maps.normal_deg.empty() && !compared.empty()) {
     std::vector<double> ang;
     ang.reserve(compared.size());
-    for (size_t p : compared) {
-      const double ax = ref.normal[3 * p], ay = ref.normal[3 * p + 1], az = ref.normal[3 * p + 2];
-      const double bx = test.normal[3 * p], by = test.normal[3 * p + 1], bz = test.normal[3 * p + 2];
-      const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
-      const double cross = std::sqrt(cx * cx + cy * cy + cz * cz);
-      const double dot = ax * bx + ay * by + az * bz;
-      ang.push_back(std::atan2(cross, dot) * 180.0 / PI);
-    }
+    for (size_t p : compared) ang.push_back(maps.normal_deg[p]);
     m.normal_mean_deg = std::accumulate(ang.begin(), ang.end(), 0.0) / double(ang.size());
     std::sort(ang.begin(), ang.end());
     m.normal_p99_deg = percentile_sorted(ang, 0.99);
   }
 
-  if (!ref.ao.empty() && !test.ao.empty() && !compared.empty()) {
+  if (!maps.ao_diff.empty() && !compared.empty()) {
     const double cnt = double(compared.size());
     double sum_abs = 0, sum_sq = 0, sum_d = 0, mean_a = 0, mean_b = 0;
     for (size_t p : compared) {

@@ -70,6 +70,18 @@ constexpr double PSNR_CAP_DB = 100.0;
 // length, or when the options are out of range.
 ImageMetrics compare_frames(const Frame& ref, const Frame& test, const CompareOptions& = {});
 
+// The per-pixel differences behind the metrics (row-major, width·height each):
+// compared = 1 for the compared pixels (covered in both, outside the band);
+// depth_abs_A = |Z_test − Z_ref|, normal_deg = angle between the normals, ao_diff =
+// AO_test − AO_ref, each NaN where the pixel is not compared (or Z is not finite in
+// both), and empty when a plane it needs is missing in either frame.
+struct DifferenceMaps {
+  int width = 0, height = 0;
+  std::vector<uint8_t> compared;
+  std::vector<float> depth_abs_A, normal_deg, ao_diff;
+};
+DifferenceMaps difference_maps(const Frame& ref, const Frame& test, int band_px);
+
 // Per pixel (row-major, width·height): 1 = in the silhouette band (excluded), 0 = not.
 std::vector<uint8_t> silhouette_band(const Frame& a, const Frame& b, int band_px);
 

@@ -1,0 +1,219 @@
+// `ocular validate SCENE... [--report DIR] [--scale F] [--methods LIST] [--target-error E]
+//  [--max-spp N] [--seed S] [--threads T] [--fault camera-shift|ao-one]
+//  [--reference-cache DIR] [--quiet]`:
+// every scene through the validation harness (validate/scene_validation.h); a summary
+// line per scene and method on stdout; DIR/report.json and DIR/index.html when asked.
+// Exit 5 when any "expect" bound of any scene is violated (each is named on stderr).
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/progress_bar.h"
+#include "common/atomic_file.h"
+#include "common/default_scene.h"
+#include "common/error.h"
+#include "common/scene_json.h"
+#include "validate/html_report.h"
+#include "validate/scene_validation.h"
+
+namespace ocular::cli {
+
+namespace {
+
+struct ValidateArgs {
+  std::vector<std::string> scenes;
+  std::string report_dir;
+  double scale = 1.0;
+  std::string methods;
+  std::optional<double> target_error;
+  std::optional<int> max_spp;
+  std::optional<uint64_t> seed;
+  int threads = 0;
+  std::string fault = "none";
+  std::string reference_cache;
+  bool quiet = false;
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A scene file, or a structure file validated with the default scene settings.
+Scene load_input(const std::string& path) {
+  if (ends_with(path, ".json")) return load_scene_file(path);
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such file");
+  return scene_for_structure(path, ReprType::Spacefill);
+}
+
+std::string default_name(const std::string& path, const Scene& s) {
+  if (!s.validation.name.empty()) return s.validation.name;
+  std::string stem = std::filesystem::path(path).filename().string();
+  for (const char* ext : {".gz", ".json", ".pdb", ".cif", ".ent", ".mmcif"})
+    if (ends_with(stem, ext)) stem = stem.substr(0, stem.size() - std::string(ext).size());
+  return stem;
+}
+
+std::vector<AoMethod> parse_methods(const std::string& text) {
+  std::vector<AoMethod> out;
+  if (text.empty()) return out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    AoMethod m;
+    if (!parse_ao_method(item, &m) || m == AoMethod::Ray)
+      throw InputError("--methods '" + item + "': expected a comma-separated list of object, screen, darkening, none");
+    out.push_back(m);
+  }
+  return out;
+}
+
+std::string utc_now() {
+  std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string number(const nlohmann::json& v, const char* f) {
+  if (!v.is_number()) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, f, v.get<double>());
+  return buf;
+}
+
+int run_validate(const ValidateArgs& args) {
+  if (args.threads < 0) throw InputError("--threads must be >= 0");
+  if (!(args.scale > 0 && args.scale <= 16)) throw InputError("--scale must be in (0, 16]");
+  if (args.target_error && !(*args.target_error >= 0)) throw InputError("--target-error must be >= 0");
+  if (args.max_spp && *args.max_spp < 1) throw InputError("--max-spp must be at least 1");
+  validate::ValidationOptions opt;
+  if (!validate::parse_fault(args.fault, &opt.fault))
+    throw InputError("--fault '" + args.fault + "': expected none, camera-shift or ao-one");
+  opt.image_scale = args.scale;
+  opt.target_error = args.target_error;
+  opt.max_spp = args.max_spp;
+  opt.seed = args.seed;
+  opt.only_methods = parse_methods(args.methods);
+  opt.reference_cache_dir = args.reference_cache;
+  if (!args.reference_cache.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(args.reference_cache, ec);
+    if (ec || !std::filesystem::is_directory(args.reference_cache))
+      throw InputError("--reference-cache " + args.reference_cache + ": cannot create the folder" +
+                       (ec ? ": " + ec.message() : ""));
+  }
+  std::unique_ptr<tbb::global_control> limit;
+  if (args.threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(args.threads));
+  if (!args.report_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(args.report_dir, ec);
+    if (ec || !std::filesystem::is_directory(args.report_dir))
+      throw InputError("--report " + args.report_dir + ": cannot create the folder" + (ec ? ": " + ec.message() : ""));
+  }
+
+  // Every scene is read and checked before anything is rendered.
+  std::vector<Scene> scenes;
+  std::vector<std::string> names;
+  std::set<std::string> seen;
+  for (const std::string& path : args.scenes) {
+    scenes.push_back(load_input(path));
+    std::string name = default_name(path, scenes.back());
+    for (int k = 2; seen.count(name); ++k) name = default_name(path, scenes.back()) + "-" + std::to_string(k);
+    seen.insert(name);
+    names.push_back(name);
+    bool any = opt.only_methods.empty();
+    for (AoMethod m : scenes.back().validation.ao_methods)
+      for (AoMethod wanted : opt.only_methods) any = any || m == wanted;
+    if (!any) throw InputError(path + ": none of the requested AO methods is listed by the scene (--methods " +
+                               args.methods + ")");
+  }
+
+  gpu::RtBackend rt;
+  nlohmann::json report;
+  report["ocular_version"] = "0.1.0";
+  report["created_utc"] = utc_now();
+  report["options"] = {{"image_scale", args.scale},
+                       {"methods", args.methods.empty() ? "scene" : args.methods},
+                       {"target_error", args.target_error ? nlohmann::json(*args.target_error) : nlohmann::json("scene")},
+                       {"max_spp", args.max_spp ? nlohmann::json(*args.max_spp) : nlohmann::json("scene")},
+                       {"seed", args.seed ? nlohmann::json(*args.seed) : nlohmann::json("scene")},
+                       {"threads", args.threads},
+                       {"fault", validate::to_string(opt.fault)},
+                       {"reference_cache", args.reference_cache}};
+  report["scenes"] = nlohmann::json::array();
+  std::vector<validate::HtmlScene> pages;
+  std::vector<std::string> failures;
+  if (!args.quiet)
+    std::printf("%-28s %-10s %-5s %8s %8s %8s %9s %9s\n", "scene", "ao_method", "pass", "ao_mae", "ao_bias", "iou",
+                "ref_s", "rt_s");
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    ProgressBar bar(!args.quiet && ProgressBar::stderr_is_terminal());
+    opt.interrupter = &bar;
+    validate::SceneValidation r = validate::validate_scene(scenes[i], names[i], args.scenes[i], opt, rt);
+    bar.finish();
+    for (const auto& m : r.report["methods"]) {
+      const auto& x = m["metrics"];
+      if (!args.quiet)
+        std::printf("%-28s %-10s %-5s %8s %8s %8s %9s %9s\n", names[i].c_str(),
+                    m["ao_method"].get<std::string>().c_str(), m["pass"].get<bool>() ? "yes" : "NO",
+                    number(x["ao_mae"], "%.4f").c_str(), number(x["ao_bias"], "%+.4f").c_str(),
+                    number(x["coverage_iou"], "%.5f").c_str(), number(x["time_ref_s"], "%.3f").c_str(),
+                    number(x["time_rt_s"], "%.4f").c_str());
+    }
+    std::fflush(stdout);
+    for (const std::string& f : r.failures) failures.push_back(names[i] + " " + f);
+    report["scenes"].push_back(std::move(r.report));
+    pages.push_back(std::move(r.html));
+  }
+  report["pass"] = failures.empty();
+  if (!args.report_dir.empty()) {
+    write_text_file_atomically(args.report_dir + "/report.json", report.dump(2) + "\n");
+    write_text_file_atomically(args.report_dir + "/index.html", validate::html_report(report, pages));
+    if (!args.quiet) std::fprintf(stderr, "ocular: wrote %s/report.json and %s/index.html\n", args.report_dir.c_str(),
+                                  args.report_dir.c_str());
+  }
+  for (const std::string& f : failures) std::fprintf(stderr, "ocular: validate: FAIL %s\n", f.c_str());
+  if (!failures.empty()) {
+    std::fprintf(stderr, "ocular: validate: %zu bound%s violated\n", failures.size(), failures.size() == 1 ? "" : "s");
+    return 5;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Runner add_validate_command(CLI::App& app) {
+  auto args = std::make_shared<ValidateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "validate", "Render scenes with both backends and measure rt against ref (exit 5 if a bound is violated)");
+  cmd->add_option("scenes", args->scenes, "Scene .json files (or structure files, default settings)")->required();
+  cmd->add_option("--report", args->report_dir, "Write DIR/report.json and DIR/index.html (DIR is created)");
+  cmd->add_option("--scale", args->scale, "Image size factor (e.g. 0.25 for a quick run)")->capture_default_str();
+  cmd->add_option("--methods", args->methods, "Only these AO methods of the scenes (comma-separated)");
+  cmd->add_option("--target-error", args->target_error, "Reference AO standard-error target (overrides the scenes)");
+  cmd->add_option("--max-spp", args->max_spp, "Reference samples-per-pixel budget (overrides the scenes)");
+  cmd->add_option("--seed", args->seed, "Reference random seed (overrides the scenes)");
+  cmd->add_option("--threads", args->threads, "Worker threads for the reference (0: all cores)");
+  cmd->add_option("--fault", args->fault,
+                  "Break rt on purpose to check the bounds: camera-shift (2 px) or ao-one (AO forced to 1)")
+      ->capture_default_str();
+  cmd->add_option("--reference-cache", args->reference_cache,
+                  "Keep converged reference renders in DIR and reuse them (keyed by scene, options and structures)");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress bar and no table");
+  return [args] { return run_validate(*args); };
+}
+
+}  // namespace ocular::cli

@@ -1,0 +1,86 @@
+#include "validate/reference_cache.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/image_io.h"
+#include "common/scene_json.h"
+
+namespace ocular::validate {
+
+namespace {
+
+constexpr const char* FORMAT = "ocular reference cache v1";
+
+void fnv1a(uint64_t& h, const std::string& bytes) {
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  h ^= 0xff;  // separator, so that ("ab", "c") and ("a", "bc") differ
+  h *= 1099511628211ull;
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read the structure file");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string stem(const std::string& dir, const std::string& key) { return dir + "/ref-" + key; }
+
+// The running program's size and modification time: any rebuild of Ocular (which may
+// change the reference renderer) gives new keys, so a cache never outlives the code
+// that filled it.
+std::string program_identity() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "unknown program";
+  const auto size = std::filesystem::file_size(exe, ec);
+  const auto time = std::filesystem::last_write_time(exe, ec).time_since_epoch().count();
+  return exe.string() + " " + std::to_string(size) + " " + std::to_string(time);
+}
+
+}  // namespace
+
+std::string reference_key(const Scene& scene, const std::string& options) {
+  uint64_t h = 14695981039346656037ull;
+  fnv1a(h, FORMAT);
+  fnv1a(h, program_identity());
+  fnv1a(h, scene_to_json(scene));
+  fnv1a(h, options);
+  for (const StructureSource& s : scene.structures) fnv1a(h, read_all(s.path));
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
+  return buf;
+}
+
+std::optional<CachedReference> load_cached_reference(const std::string& dir, const std::string& key) {
+  const std::string base = stem(dir, key);
+  std::error_code ec;
+  if (!std::filesystem::exists(base + ".exr", ec) || !std::filesystem::exists(base + ".json", ec)) return std::nullopt;
+  try {
+    CachedReference c;
+    c.frame = read_exr(base + ".exr");
+    std::ifstream in(base + ".json");
+    c.stats = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+    if (!c.stats.is_object() || c.frame.ao.empty() || c.frame.ao_stderr.empty()) return std::nullopt;
+    return c;
+  } catch (const std::exception&) {
+    return std::nullopt;  // a damaged entry is re-rendered and overwritten
+  }
+}
+
+void store_cached_reference(const std::string& dir, const std::string& key, const Frame& frame,
+                            const nlohmann::json& stats) {
+  const std::string base = stem(dir, key);
+  write_exr(frame, base + ".exr");
+  write_text_file_atomically(base + ".json", stats.dump(2) + "\n");
+}
+
+}  // namespace ocular::validate
