@@ -4,6 +4,7 @@ add_executable(ocular
   info_command.cpp
   compare_command.cpp
   validate_command.cpp
+  area_command.cpp
   commands.h
   progress_bar.cpp
   progress_bar.h

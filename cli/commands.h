@@ -12,5 +12,6 @@ Runner add_render_command(CLI::App& app);
 Runner add_info_command(CLI::App& app);
 Runner add_compare_command(CLI::App& app);
 Runner add_validate_command(CLI::App& app);
+Runner add_area_command(CLI::App& app);
 
 }  // namespace ocular::cli

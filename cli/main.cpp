@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   ocular::cli::Runner info = ocular::cli::add_info_command(app);
   ocular::cli::Runner compare = ocular::cli::add_compare_command(app);
   ocular::cli::Runner validate = ocular::cli::add_validate_command(app);
+  ocular::cli::Runner area = ocular::cli::add_area_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("info")) return info();
     if (app.got_subcommand("compare")) return compare();
     if (app.got_subcommand("validate")) return validate();
+    if (app.got_subcommand("area")) return area();
     return 2;
   } catch (const ocular::InputError& e) {
     std::fprintf(stderr, "ocular: error: %s\n", e.what());

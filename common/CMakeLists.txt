@@ -9,10 +9,12 @@ add_library(ocular_common STATIC
   frame.cpp
   image_io.cpp
   metric_names.cpp
+  protor_radii.cpp
   representation.cpp
   scene.cpp
   scene_json.cpp
   selection.cpp
+  sphere_union_area.cpp
   structure_info.cpp
   strict_json.cpp
   structure_io.cpp
