@@ -1,6 +1,6 @@
 // `ocular validate SCENE... [--report DIR] [--scale F] [--methods LIST] [--target-error E]
 //  [--max-spp N] [--seed S] [--threads T] [--fault camera-shift|ao-one]
-//  [--reference-cache DIR] [--quiet]`:
+//  [--reference-cache DIR] [--no-areas] [--no-peer] [--peer-slices N] [--quiet]`:
 // every scene through the validation harness (validate/scene_validation.h); a summary
 // line per scene and method on stdout; DIR/report.json and DIR/index.html when asked.
 // Exit 5 when any "expect" bound of any scene is violated (each is named on stderr).
@@ -43,6 +43,8 @@ struct ValidateArgs {
   int threads = 0;
   std::string fault = "none";
   std::string reference_cache;
+  bool no_areas = false, no_peer = false;
+  int peer_slices = 100;
   bool quiet = false;
 };
 
@@ -107,6 +109,10 @@ int run_validate(const ValidateArgs& args) {
   opt.seed = args.seed;
   opt.only_methods = parse_methods(args.methods);
   opt.reference_cache_dir = args.reference_cache;
+  opt.areas = !args.no_areas;
+  opt.area_options.peer = !args.no_peer;
+  if (args.peer_slices < 1 || args.peer_slices > 100000) throw InputError("--peer-slices must be between 1 and 100000");
+  opt.area_options.peer_slices = args.peer_slices;
   if (!args.reference_cache.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(args.reference_cache, ec);
@@ -152,7 +158,10 @@ int run_validate(const ValidateArgs& args) {
                        {"seed", args.seed ? nlohmann::json(*args.seed) : nlohmann::json("scene")},
                        {"threads", args.threads},
                        {"fault", validate::to_string(opt.fault)},
-                       {"reference_cache", args.reference_cache}};
+                       {"reference_cache", args.reference_cache},
+                       {"areas", !args.no_areas},
+                       {"peer", !args.no_peer},
+                       {"peer_slices", args.peer_slices}};
   report["scenes"] = nlohmann::json::array();
   std::vector<validate::HtmlScene> pages;
   std::vector<std::string> failures;
@@ -212,6 +221,9 @@ Runner add_validate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--reference-cache", args->reference_cache,
                   "Keep converged reference renders in DIR and reuse them (keyed by scene, options and structures)");
+  cmd->add_flag("--no-areas", args->no_areas, "Leave out the surface areas (exact vs FreeSASA)");
+  cmd->add_flag("--no-peer", args->no_peer, "Surface areas without the FreeSASA peer");
+  cmd->add_option("--peer-slices", args->peer_slices, "FreeSASA Lee-Richards slices per atom")->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar and no table");
   return [args] { return run_validate(*args); };
 }

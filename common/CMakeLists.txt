@@ -7,6 +7,7 @@ add_library(ocular_common STATIC
   default_scene.cpp
   element_data.cpp
   frame.cpp
+  gaussian_surface.cpp
   image_io.cpp
   metric_names.cpp
   protor_radii.cpp
@@ -18,6 +19,7 @@ add_library(ocular_common STATIC
   structure_info.cpp
   strict_json.cpp
   structure_io.cpp
+  triangle_mesh.cpp
 )
 target_include_directories(ocular_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ocular_common

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/color.h"
+#include "common/gaussian_surface.h"
 #include "common/vec3.h"
 
 namespace ocular {
@@ -29,12 +30,15 @@ struct CylinderPrim {
 struct SceneGeometry {
   std::vector<SpherePrim> spheres;
   std::vector<CylinderPrim> cylinders;
+  std::vector<GaussianSurfacePrim> gaussian_surfaces;  // one per "gaussian" representation
 
-  bool empty() const { return spheres.empty() && cylinders.empty(); }
+  bool empty() const { return spheres.empty() && cylinders.empty() && gaussian_surfaces.empty(); }
+  // Bounds of everything drawn; a Gaussian surface contributes its atoms' cutoff spheres.
   Bounds3d bounds() const {
     Bounds3d b;
     for (const auto& s : spheres) b.add_sphere(s.center, s.radius);
     for (const auto& c : cylinders) { b.add_sphere(c.p0, c.radius); b.add_sphere(c.p1, c.radius); }
+    for (const auto& g : gaussian_surfaces) b.add(g.bounds());
     return b;
   }
 };

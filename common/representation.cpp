@@ -126,6 +126,26 @@ SceneGeometry build_geometry(const Scene& scene, GeometryStats* stats) {
         }
         break;
       }
+      case ReprType::Gaussian: {
+        check_positive(rep.radius_scale, "radius_scale", r);
+        check_positive(rep.grid_spacing_A, "grid_spacing_A", r);
+        check_positive(rep.cutoff_sigmas, "cutoff_sigmas", r);
+        if (!std::isfinite(rep.isovalue))
+          throw InputError("representation " + std::to_string(r) + ": isovalue must be a finite number");
+        if (!(rep.isovalue > 0)) {
+          st.warnings.push_back("representation " + std::to_string(r) + " (gaussian): isovalue " +
+                                std::to_string(rep.isovalue) + " <= 0: the surface is empty (D > 0 everywhere)");
+          break;
+        }
+        GaussianSurfacePrim surf;
+        surf.isovalue = rep.isovalue;
+        surf.grid_spacing_A = rep.grid_spacing_A;
+        surf.cutoff_sigmas = rep.cutoff_sigmas;
+        for (size_t i = 0; i < s.atom_count(); ++i)
+          if (mask[i]) surf.atoms.push_back({s.position[i], rep.radius_scale * s.vdw_radius_A[i], colors[i], id0 + int32_t(i)});
+        g.gaussian_surfaces.push_back(std::move(surf));
+        break;
+      }
     }
   }
   return g;
@@ -158,6 +178,13 @@ Camera make_camera(const Scene& scene, const SceneGeometry& geometry) {
       bounds.push_back({c.p0, c.radius});
       bounds.push_back({c.p1, c.radius});
     }
+  // A Gaussian surface: each atom's own isosurface sphere (where overlapping atoms push
+  // the surface farther out, the framing margin takes it).
+  for (const auto& surf : geometry.gaussian_surfaces)
+    for (const auto& a : surf.atoms)
+      if (included(a.atom_id))
+        bounds.push_back({a.center, std::min(single_atom_isosurface_radius_A(a.alpha_A, surf.isovalue),
+                                             surf.cutoff_sigmas * a.alpha_A)});
   return frame_spheres(bounds, cs, w, h);
 }
 

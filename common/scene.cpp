@@ -14,6 +14,7 @@ constexpr ReprName REPR_NAMES[] = {
     {ReprType::Sas, "sas"},
     {ReprType::Sticks, "sticks"},
     {ReprType::BallAndStick, "ball-and-stick"},
+    {ReprType::Gaussian, "gaussian"},
 };
 
 struct SchemeName {

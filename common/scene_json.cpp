@@ -29,7 +29,7 @@ constexpr int MAX_IMAGE_SIZE = 16384;
 
 bool parallel(const Vec3d& a, const Vec3d& b) { return length(cross(normalize(a), normalize(b))) < 1e-6; }
 
-const std::vector<std::string> REPR_NAMES = {"spacefill", "sas", "sticks", "ball-and-stick"};
+const std::vector<std::string> REPR_NAMES = {"spacefill", "sas", "sticks", "ball-and-stick", "gaussian"};
 const std::vector<std::string> SCHEME_NAMES = {"element", "chain", "residue", "bfactor", "uniform"};
 const std::vector<std::string> AOV_NAMES = {"Z", "N", "AO", "albedo", "atom_id"};
 
@@ -95,7 +95,7 @@ ColorSpec parse_color(const Node& n) {
 
 Representation parse_representation(const Node& n, size_t structure_count) {
   check_keys(n, {"type", "structure", "selection", "color", "radius_scale", "probe_radius_A",
-                 "stick_radius_A", "ball_scale"});
+                 "stick_radius_A", "ball_scale", "isovalue", "grid_spacing_A", "cutoff_sigmas"});
   Representation r;
   parse_repr_type(REPR_NAMES[get_choice(required(n, "type"), REPR_NAMES, "representation type")], &r.type);
   if (auto c = opt(n, "structure")) {
@@ -113,6 +113,12 @@ Representation parse_representation(const Node& n, size_t structure_count) {
   if (auto c = opt(n, "probe_radius_A")) r.probe_radius_A = get_at_least(*c, 0);
   if (auto c = opt(n, "stick_radius_A")) r.stick_radius_A = get_positive(*c);
   if (auto c = opt(n, "ball_scale")) r.ball_scale = get_positive(*c);
+  if (auto c = opt(n, "isovalue")) r.isovalue = get_number(*c);  // <= 0 or too high: an empty surface, stated
+  if (auto c = opt(n, "grid_spacing_A")) r.grid_spacing_A = get_positive(*c);
+  if (auto c = opt(n, "cutoff_sigmas")) {
+    r.cutoff_sigmas = get_positive(*c);
+    if (r.cutoff_sigmas < 2 || r.cutoff_sigmas > 10) c->fail("must be in [2, 10], got " + describe(c->j));
+  }
   return r;
 }
 
@@ -382,7 +388,10 @@ std::string scene_to_json(const Scene& s) {
                                     {"radius_scale", r.radius_scale},
                                     {"probe_radius_A", r.probe_radius_A},
                                     {"stick_radius_A", r.stick_radius_A},
-                                    {"ball_scale", r.ball_scale}});
+                                    {"ball_scale", r.ball_scale},
+                                    {"isovalue", r.isovalue},
+                                    {"grid_spacing_A", r.grid_spacing_A},
+                                    {"cutoff_sigmas", r.cutoff_sigmas}});
   }
   const CameraSpec& c = s.camera;
   Json cam;

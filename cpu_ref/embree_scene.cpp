@@ -51,6 +51,8 @@ EmbreeDevice::~EmbreeDevice() {
 
 EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geometry) {
   auto t0 = std::chrono::steady_clock::now();
+  if (!geometry.gaussian_surfaces.empty())
+    throw InputError("the reference backend cannot render Gaussian surfaces yet (representation \"gaussian\")");
   Bounds3d b = geometry.bounds();
   shift_ = b.empty() ? Vec3d{0, 0, 0} : b.center();
   if (!b.empty()) {

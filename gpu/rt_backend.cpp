@@ -25,6 +25,8 @@ Frame RtBackend::render(const SceneGeometry& geometry, const Camera& camera, con
                         RtStats* stats) {
   if (method == AoMethod::Ray)
     throw InputError("the real-time backend has no ray-traced AO: use --ao object|screen|darkening|none");
+  if (!geometry.gaussian_surfaces.empty())
+    throw InputError("the real-time backend cannot render Gaussian surfaces yet (representation \"gaussian\")");
   const auto t0 = std::chrono::steady_clock::now();
   double volume_s = 0;
   const AoVolume* volume = nullptr;

@@ -72,12 +72,34 @@ TEST_F(CliValidate, ReportSchemaAndPage) {
   }
   EXPECT_TRUE(sc["methods"][1]["metrics"]["ao_pearson"].is_null());  // AO = 1: no variance
   EXPECT_EQ(sc["methods"][0]["bounds"]["ao_mae"]["max"], 0.2);
+  ASSERT_EQ(sc["areas"].size(), 1u);  // one spacefill representation: its exact van der Waals area
+  EXPECT_EQ(sc["areas"][0]["surface"], "vdw");
+  EXPECT_EQ(sc["areas"][0]["atoms"], 327);
+  EXPECT_GT(sc["areas"][0]["exact_A2"].get<double>(), 4000.0);
+  EXPECT_FALSE(sc["reference"]["cached"].get<bool>());
   const std::string html = read_text(dir_ + "/out/index.html");
   EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
   EXPECT_NE(html.find("AO error"), std::string::npos);
   EXPECT_NE(html.find("<svg class=\"hist\""), std::string::npos);
+  EXPECT_NE(html.find("Surface areas"), std::string::npos);
+}
+
+TEST_F(CliValidate, ReferenceCacheReusesTheSameReference) {
+  ASSERT_EQ(run_ocular("validate ok.json --reference-cache refs --report a -q --no-peer", dir_).exit_code, 0);
+  ASSERT_EQ(run_ocular("validate ok.json --reference-cache refs --report b -q --no-peer", dir_).exit_code, 0);
+  const nlohmann::json a = nlohmann::json::parse(read_text(dir_ + "/a/report.json"));
+  const nlohmann::json b = nlohmann::json::parse(read_text(dir_ + "/b/report.json"));
+  EXPECT_FALSE(a["scenes"][0]["reference"]["cached"].get<bool>());
+  EXPECT_TRUE(b["scenes"][0]["reference"]["cached"].get<bool>());
+  // The same reference: the same metrics, bit for bit (timings aside).
+  for (const char* k : {"ao_mae", "ao_bias", "depth_mae_A", "ssim", "flip_mean"})
+    EXPECT_EQ(a["scenes"][0]["methods"][0]["metrics"][k], b["scenes"][0]["methods"][0]["metrics"][k]) << k;
+  // A different reference setting is a different entry.
+  ASSERT_EQ(run_ocular("validate ok.json --reference-cache refs --seed 9 --report c -q --no-peer", dir_).exit_code, 0);
+  const nlohmann::json c = nlohmann::json::parse(read_text(dir_ + "/c/report.json"));
+  EXPECT_FALSE(c["scenes"][0]["reference"]["cached"].get<bool>());
 }
 
 TEST_F(CliValidate, ViolatedBoundIsNamedAndFails) {

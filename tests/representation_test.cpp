@@ -10,7 +10,9 @@
 #include "common/element_data.h"
 #include "common/error.h"
 #include "common/representation.h"
+#include "common/selection.h"
 #include "common/structure_io.h"
+#include "common/triangle_mesh.h"
 #include "tests/test_paths.h"
 
 namespace ocular {
@@ -151,6 +153,95 @@ TEST(Representation, DefaultSceneIsEmbeddedCrambin) {
   EXPECT_EQ(s.structures[0].data->atom_count(), 327u);
   EXPECT_EQ(s.representations[0].type, ReprType::Spacefill);
   EXPECT_EQ(s.ao.method, AoMethod::Ray);
+}
+
+}  // namespace
+}  // namespace ocular
+
+namespace ocular {
+namespace {
+
+TEST(Representation, GaussianIsOneSurfaceOfAllSelectedAtoms) {
+  Scene s = crambin(ReprType::Gaussian);
+  s.representations[0].radius_scale = 0.8;
+  s.representations[0].isovalue = 0.3;
+  s.representations[0].grid_spacing_A = 0.5;
+  s.representations[0].selection = "backbone";
+  GeometryStats st;
+  const SceneGeometry g = build_geometry(s, &st);
+  EXPECT_TRUE(g.spheres.empty());
+  EXPECT_TRUE(g.cylinders.empty());
+  EXPECT_FALSE(st.bonds_computed);
+  ASSERT_EQ(g.gaussian_surfaces.size(), 1u);
+  const GaussianSurfacePrim& surf = g.gaussian_surfaces[0];
+  const Structure& m = *s.structures[0].data;
+  const std::vector<uint8_t> mask = evaluate_selection(m, "backbone");
+  ASSERT_EQ(surf.atoms.size(), size_t(std::count(mask.begin(), mask.end(), uint8_t(1))));
+  EXPECT_EQ(surf.isovalue, 0.3);
+  EXPECT_EQ(surf.grid_spacing_A, 0.5);
+  EXPECT_EQ(surf.cutoff_sigmas, 4.0);
+  for (const GaussianAtom& a : surf.atoms) {
+    ASSERT_TRUE(mask[size_t(a.atom_id)]);
+    EXPECT_DOUBLE_EQ(a.alpha_A, 0.8 * m.vdw_radius_A[size_t(a.atom_id)]);
+    EXPECT_EQ(a.center, m.position[size_t(a.atom_id)]);
+  }
+  // Bounds: the cutoff spheres.
+  const Bounds3d b = g.bounds();
+  for (const GaussianAtom& a : surf.atoms) {
+    EXPECT_LE(b.lo.x, a.center.x - 4.0 * a.alpha_A + 1e-12);
+    EXPECT_GE(b.hi.z, a.center.z + 4.0 * a.alpha_A - 1e-12);
+  }
+}
+
+TEST(Representation, GaussianNonPositiveIsovalueIsAnEmptySurfaceStated) {
+  Scene s = crambin(ReprType::Gaussian);
+  s.representations[0].isovalue = 0.0;
+  GeometryStats st;
+  const SceneGeometry g = build_geometry(s, &st);
+  EXPECT_TRUE(g.empty());
+  ASSERT_EQ(st.warnings.size(), 1u);
+  EXPECT_NE(st.warnings[0].find("surface is empty"), std::string::npos);
+  s.representations[0].isovalue = std::nan("");
+  EXPECT_THROW(build_geometry(s), InputError);
+  s.representations[0].isovalue = 0.5;
+  s.representations[0].grid_spacing_A = -1;
+  EXPECT_THROW(build_geometry(s), InputError);
+}
+
+TEST(GaussianSurface, SingleAtomRadiusTruncationAndGridLayout) {
+  EXPECT_NEAR(single_atom_isosurface_radius_A(1.5, 0.5), 1.5 * std::sqrt(2 * std::log(2.0)), 1e-15);
+  EXPECT_EQ(single_atom_isosurface_radius_A(1.5, 1.0), 0.0);
+  EXPECT_EQ(single_atom_isosurface_radius_A(1.5, 0.0), HUGE_VAL);
+  EXPECT_NEAR(gaussian_truncation_error(4.0), std::exp(-8.0), 1e-18);
+  GaussianSurfacePrim p;
+  p.atoms.push_back({Vec3d{1e5, 0, 0}, 1.0, Rgb{1, 1, 1}, 0});
+  p.grid_spacing_A = 0.5;
+  const DensityGridLayout l = density_grid_layout(p, int64_t(1) << 31);
+  // Cutoff sphere radius 4, one cell of padding on each side: [-4.5, 4.5] around the atom.
+  EXPECT_DOUBLE_EQ(l.origin_A.x, 1e5 - 4.5);
+  EXPECT_EQ(l.nx, 19);
+  EXPECT_EQ(l.point_count(), 19 * 19 * 19);
+  EXPECT_DOUBLE_EQ(l.point(18, 0, 0).x, 1e5 + 4.5);
+  // Too fine a grid is refused up front, with the size it would need.
+  p.grid_spacing_A = 1e-4;
+  try {
+    density_grid_layout(p, int64_t(1) << 31);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grid at 0.0001 A spacing would need"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TriangleMesh, AreaOfATetrahedronAndOffsets) {
+  TriangleMesh m;
+  m.origin_A = {1e5, -1e5, 3};
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  m.indices = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+  // Three right triangles of area 1/2 and an equilateral one of side sqrt(2).
+  EXPECT_NEAR(mesh_area_A2(m), 1.5 + std::sqrt(3.0) / 2, 1e-12);
+  TriangleMesh empty;
+  EXPECT_EQ(mesh_area_A2(empty), 0.0);
 }
 
 }  // namespace

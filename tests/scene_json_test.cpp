@@ -45,7 +45,8 @@ auto fields(const StructureSource& s) { return std::make_tuple(s.path, s.model);
 auto fields(const Representation& r) {
   return std::make_tuple(r.type, r.structure, r.selection, r.color.scheme, r.color.uniform, r.color.low,
                          r.color.high, nan_free(r.color.bfactor_min), nan_free(r.color.bfactor_max),
-                         r.radius_scale, r.probe_radius_A, r.stick_radius_A, r.ball_scale);
+                         r.radius_scale, r.probe_radius_A, r.stick_radius_A, r.ball_scale, r.isovalue, r.grid_spacing_A,
+                         r.cutoff_sigmas);
 }
 auto fields(const DirectionalLight& l) { return std::make_tuple(l.direction, l.space, l.color, l.intensity); }
 auto fields(const CameraSpec& c) {
@@ -302,11 +303,11 @@ TEST(SceneJson, OutOfRangeValues) {
 TEST(SceneJson, UnknownNamesListTheValidOnes) {
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "spacefil"}])")),
             "scene.json: $.representations[0].type: unknown representation type \"spacefil\" (did you mean "
-            "\"spacefill\"?); valid: \"spacefill\", \"sas\", \"sticks\", \"ball-and-stick\"");
+            "\"spacefill\"?); valid: \"spacefill\", \"sas\", \"sticks\", \"ball-and-stick\", \"gaussian\"");
   EXPECT_EQ(
       error_of(with(R"(, "representations": [{"type": "cartoon"}])")),
       "scene.json: $.representations[0].type: unknown representation type \"cartoon\"; valid: \"spacefill\", "
-      "\"sas\", \"sticks\", \"ball-and-stick\"");
+      "\"sas\", \"sticks\", \"ball-and-stick\", \"gaussian\"");
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "sas", "color": "chian"}])")),
             "scene.json: $.representations[0].color: unknown color scheme \"chian\" (did you mean "
             "\"chain\"?); valid: "
@@ -629,6 +630,38 @@ TEST(SceneJsonValidate, SuiteScenesAreComplete) {
     }
   }
   EXPECT_GE(scenes, 6);
+}
+
+}  // namespace
+}  // namespace ocular
+
+namespace ocular {
+namespace {
+
+TEST(SceneJsonGaussian, KeysDefaultsAndRanges) {
+  const Representation d = parse(with(R"(, "representations": [{"type": "gaussian"}])")).representations.at(0);
+  EXPECT_EQ(d.type, ReprType::Gaussian);
+  EXPECT_EQ(d.isovalue, 0.5);
+  EXPECT_EQ(d.grid_spacing_A, 1.0);
+  EXPECT_EQ(d.cutoff_sigmas, 4.0);
+  const Representation r = parse(with(R"(, "representations": [{"type": "gaussian", "radius_scale": 0.9,
+      "isovalue": 0.25, "grid_spacing_A": 0.5, "cutoff_sigmas": 5}])"))
+                               .representations.at(0);
+  EXPECT_EQ(r.radius_scale, 0.9);
+  EXPECT_EQ(r.isovalue, 0.25);
+  EXPECT_EQ(r.grid_spacing_A, 0.5);
+  EXPECT_EQ(r.cutoff_sigmas, 5.0);
+  // isovalue <= 0 is allowed (an empty surface, stated when the geometry is built).
+  EXPECT_EQ(parse(with(R"(, "representations": [{"type": "gaussian", "isovalue": -1}])")).representations[0].isovalue,
+            -1.0);
+  EXPECT_NE(error_of(with(R"(, "representations": [{"type": "gaussian", "grid_spacing_A": 0}])"))
+                .find("$.representations[0].grid_spacing_A"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(R"(, "representations": [{"type": "gaussian", "cutoff_sigmas": 1}])"))
+                .find("must be in [2, 10]"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(R"(, "representations": [{"type": "gausian"}])")).find("did you mean \"gaussian\""),
+            std::string::npos);
 }
 
 }  // namespace

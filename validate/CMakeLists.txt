@@ -10,6 +10,7 @@ add_library(ocular_validate STATIC
   png_data_uri.cpp
   reference_cache.cpp
   scene_validation.cpp
+  surface_areas.cpp
 )
 target_include_directories(ocular_validate PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ocular_validate

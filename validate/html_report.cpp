@@ -147,6 +147,33 @@ std::string metric_table(const Json& scene) {
   return s.str();
 }
 
+// Exact area of each union-of-spheres surface against the peer (FreeSASA).
+std::string area_table(const Json& areas) {
+  std::ostringstream s;
+  s << "<table class=\"metrics\"><tr><th>representation</th><th>surface</th><th>atoms</th><th>probe Å</th>"
+       "<th>exact Å²</th><th>exact, radii to 0.01 Å</th><th>peer</th><th>peer Å²</th><th>rel. diff</th>"
+       "<th>exact s</th><th>peer s</th></tr>";
+  for (const Json& a : areas) {
+    s << "<tr><td>" << a["representation"] << " (" << html_escape(a["type"].get<std::string>()) << ")</td><td>"
+      << html_escape(a["surface"].get<std::string>()) << "</td><td>" << a["atoms"] << "</td><td>"
+      << value_text(a["probe_A"]) << "</td><td>" << fmt(a["exact_A2"].get<double>(), "%.4f") << "</td><td>"
+      << fmt(a["exact_rounded_A2"].get<double>(), "%.4f") << "</td>";
+    const Json& p = a["peer"];
+    if (p.is_null()) {
+      s << "<td colspan=\"3\">" << html_escape(a.value("peer_note", "")) << "</td><td>" << value_text(a["exact_time_s"])
+        << "</td><td></td>";
+    } else {
+      s << "<td>" << html_escape(p["name"].get<std::string>()) << " " << html_escape(p["method"].get<std::string>())
+        << ", " << p["slices"] << " slices</td><td>" << fmt(p["area_A2"].get<double>(), "%.4f") << "</td><td>"
+        << fmt(p.value("rel_diff", 0.0), "%+.2e") << "</td><td>" << value_text(a["exact_time_s"]) << "</td><td>"
+        << value_text(p["time_s"]) << "</td>";
+    }
+    s << "</tr>";
+  }
+  s << "</table>";
+  return s.str();
+}
+
 const char* STYLE = R"(body{font-family:sans-serif;margin:1.5em;color:#222}
 h1{font-size:1.5em}h2{border-bottom:2px solid #ccc;padding-top:.6em}h3{margin-bottom:.3em}
 .verdict{font-weight:bold;padding:.15em .5em;border-radius:4px}.ok{background:#c8eec8}.bad{background:#f6c4c4}
@@ -234,6 +261,7 @@ std::string html_report(const Json& report, const std::vector<HtmlScene>& scenes
     s << "<p>" << html_escape(sc.value("source", "")) << " · " << sc["image"]["width"] << "×" << sc["image"]["height"]
       << " px</p>\n";
     s << "<h3>Metrics</h3>" << metric_table(sc);
+    if (sc.contains("areas") && !sc["areas"].empty()) s << "<h3>Surface areas</h3>" << area_table(sc["areas"]);
     // Side by side: one row per AOV, the reference first, then every method.
     s << "<h3>Images</h3><table class=\"grid\"><tr><th>ref</th>";
     for (const Json& m : sc["methods"]) s << "<th>rt " << html_escape(m["ao_method"].get<std::string>()) << "</th>";

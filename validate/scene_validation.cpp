@@ -208,6 +208,7 @@ SceneValidation validate_scene(Scene scene, const std::string& name, const std::
   j["geometry"] = {{"spheres", geometry.spheres.size()}, {"cylinders", geometry.cylinders.size()}};
   j["reference"] = ref_stats;
   j["parameters"] = Json::parse(scene_to_json(scene));
+  j["areas"] = opt.areas ? surface_areas(scene, opt.area_options) : Json::array();
   j["methods"] = Json::array();
 
   double z_lo, z_hi;

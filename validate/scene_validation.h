@@ -16,6 +16,7 @@
 #include "common/scene.h"
 #include "gpu/rt_backend.h"
 #include "validate/html_report.h"
+#include "validate/surface_areas.h"
 
 namespace ocular::validate {
 
@@ -34,6 +35,8 @@ struct ValidationOptions {
   std::vector<AoMethod> only_methods;     // non-empty: only these of the scene's methods
   Fault fault = Fault::None;
   std::string reference_cache_dir;        // non-empty: validate/reference_cache.h
+  bool areas = true;                      // the report's "areas" section (validate/surface_areas.h)
+  AreaOptions area_options;
   Interrupter* interrupter = nullptr;     // reference progress
 };
 

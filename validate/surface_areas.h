@@ -1,0 +1,33 @@
+// The "areas" section of a validation report: for each representation of a scene that
+// defines a surface of a union of spheres (spacefill: the van der Waals surface; sas: the
+// solvent-accessible surface), its exact area (common/sphere_union_area.h) with the
+// scene's own radii, and the same atoms and radii given to FreeSASA (Debian `freesasa`,
+// Lee–Richards) as an external peer, with the relative difference. Sticks and
+// ball-and-stick define no such surface and are left out.
+//
+// FreeSASA reads the radii from the occupancy column of a PDB file written for it
+// (--radius-from-occupancy), which holds two decimals: the peer is compared with the
+// exact area of the radii rounded to 0.01 A (exact_rounded_A2), which is what it sees;
+// exact_A2 is the area with the scene's radii as they are. FreeSASA 2.1.2 refuses a probe
+// of exactly 0: for the van der Waals surface it runs with 1e-6 A (its "probe_A").
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "common/scene.h"
+
+namespace ocular::validate {
+
+struct AreaOptions {
+  bool peer = true;          // run FreeSASA when it is installed
+  int peer_slices = 100;     // Lee–Richards slices per atom (FreeSASA --resolution)
+};
+
+// `scene`: structures loaded (common/representation.h load_scene_structures). An array
+// of {"representation", "type", "surface", "atoms", "probe_A", "exact_A2",
+// "exact_rounded_A2", "exact_time_s", "peer"} with "peer" = {"name", "method", "slices",
+// "probe_A", "area_A2", "rel_diff", "time_s"} or null (with "peer_note" saying why).
+nlohmann::json surface_areas(const Scene& scene, const AreaOptions& options = {});
+
+}  // namespace ocular::validate
