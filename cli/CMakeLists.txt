@@ -6,6 +6,7 @@ add_executable(ocular
   validate_command.cpp
   area_command.cpp
   commands.h
+  cli_util.h
   progress_bar.cpp
   progress_bar.h
 )

@@ -11,8 +11,6 @@
 //
 // `--surface gaussian` (with --spacing, --radius-scale, --isovalue) and `ses` are not
 // implemented yet and say so.
-#include <tbb/global_control.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +19,7 @@
 #include <string>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "common/error.h"
 #include "common/protor_radii.h"
@@ -71,9 +70,7 @@ int run_area(const AreaArgs& args) {
   if (!std::isfinite(probe_A) || probe_A < 0 || probe_A > 100)
     throw InputError("--probe must be a radius between 0 and 100 A");
   if (args.threads < 0) throw InputError("--threads must be >= 0");
-  std::unique_ptr<tbb::global_control> limit;
-  if (args.threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(args.threads));
+  const auto limit = limit_threads(args.threads);
 
   std::optional<RadiiTable> table;
   if (args.radii != "protor" && args.radii != "bondi") table = load_radii_table(args.radii);

@@ -1,14 +1,13 @@
 // `ocular render [SCENE.json | STRUCTURE] [-o OUT.exr] [--backend ref|rt] [--spp N]
 //  [--target-error E] [--time-budget S] [--size WxH] [--seed S] [--threads T]
 //  [--repr R] [--ao ray|object|screen|darkening|none] [--ao-distance A] [--stats] [--quiet]`
-#include <tbb/global_control.h>
-
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
 #include "common/default_scene.h"
@@ -41,10 +40,6 @@ struct RenderArgs {
   bool stats = false;
   bool quiet = false;
 };
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 std::string replace_extension(const std::string& path, const std::string& ext) {
   size_t slash = path.find_last_of('/');
@@ -144,9 +139,7 @@ int run_render(const RenderArgs& args) {
   if (args.backend != "ref" && !rt)
     throw InputError("--backend '" + args.backend + "': expected ref (Embree reference) or rt (OpenCL/OpenGL real time)");
   if (args.threads < 0) throw InputError("--threads must be >= 0");
-  std::unique_ptr<tbb::global_control> limit;
-  if (args.threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(args.threads));
+  const auto limit = limit_threads(args.threads);
 
   const bool png_only = ends_with(args.output, ".png");
   if (!png_only && !ends_with(args.output, ".exr"))

@@ -4,8 +4,6 @@
 // every scene through the validation harness (validate/scene_validation.h); a summary
 // line per scene and method on stdout; DIR/report.json and DIR/index.html when asked.
 // Exit 5 when any "expect" bound of any scene is violated (each is named on stderr).
-#include <tbb/global_control.h>
-
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -19,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
 #include "common/atomic_file.h"
@@ -47,10 +46,6 @@ struct ValidateArgs {
   int peer_slices = 100;
   bool quiet = false;
 };
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 // A scene file, or a structure file validated with the default scene settings.
 Scene load_input(const std::string& path) {
@@ -120,9 +115,7 @@ int run_validate(const ValidateArgs& args) {
       throw InputError("--reference-cache " + args.reference_cache + ": cannot create the folder" +
                        (ec ? ": " + ec.message() : ""));
   }
-  std::unique_ptr<tbb::global_control> limit;
-  if (args.threads > 0)
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, size_t(args.threads));
+  const auto limit = limit_threads(args.threads);
   if (!args.report_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(args.report_dir, ec);
