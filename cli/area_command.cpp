@@ -1,5 +1,7 @@
-// `ocular area STRUCTURE [--surface vdw|sas] [--probe A] [--radii bondi|protor|FILE]
-//  [--selection SEL] [--model N] [--threads T] [--per-atom] [--json]`
+// `ocular area STRUCTURE [--surface vdw|sas|gaussian] [--probe A] [--radii bondi|protor|FILE]
+//  [--selection SEL] [--model N] [--threads T] [--per-atom] [--json]
+//  [--spacing H] [--radius-scale R] [--isovalue I] [--mesher vdb|rt|both] [--export-mesh F]
+//  [--export-vdb F.vdb]`
 //
 // Exact area of the van der Waals surface (union of atom spheres) or of the
 // solvent-accessible surface (spheres of radius + probe), per atom and in total
@@ -9,8 +11,12 @@
 // (selection "not hetero and not hydrogen"). Every parameter that defines the area is
 // printed. Nothing is written to files.
 //
-// `--surface gaussian` (with --spacing, --radius-scale, --isovalue) and `ses` are not
-// implemented yet and say so.
+// `--surface gaussian`: the mesh area of the Gaussian density surface
+// (common/gaussian_surface.h; alpha = radius scale x radius, default radii bondi as in
+// `ocular render --repr gaussian`), from OpenVDB's volumeToMesh on the reference's sparse
+// density grid (`vdb`, CPU), from the real-time backend's OpenCL marching cubes (`rt`), or
+// both; no exact area exists for it. `--export-mesh` writes the first mesh as PLY or OBJ.
+// `ses` is not implemented yet and says so.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,7 +28,12 @@
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "common/error.h"
+#include "common/gaussian_surface.h"
+#include "common/mesh_io.h"
 #include "common/protor_radii.h"
+#include "common/triangle_mesh.h"
+#include "cpu_ref/vdb_density.h"
+#include "gpu/gaussian_surface_mesher.h"
 #include "common/selection.h"
 #include "common/sphere_union_area.h"
 #include "common/structure_io.h"
@@ -46,6 +57,10 @@ struct AreaArgs {
   std::optional<double> spacing_A;
   std::optional<double> radius_scale;
   std::optional<double> isovalue;
+  std::string mesher = "vdb";
+  std::string export_mesh;
+  std::string export_vdb;
+  bool radii_given = false;
 };
 
 std::string describe_radii(const std::string& radii) {
@@ -54,16 +69,134 @@ std::string describe_radii(const std::string& radii) {
   return "file " + radii;
 }
 
+struct MeshResult {
+  std::string mesher;
+  TriangleMesh mesh;
+  double area_A2 = 0, density_s = 0, mesh_s = 0;
+  uint64_t vdb_bytes = 0, dense_bytes = 0;
+};
+
+int run_gaussian_area(const AreaArgs& args, const Structure& s, const std::vector<uint8_t>& mask,
+                      const AtomRadii& radii, size_t fallbacks) {
+  GaussianSurfacePrim surf;
+  surf.isovalue = args.isovalue.value_or(0.5);
+  surf.grid_spacing_A = args.spacing_A.value_or(1.0);
+  const double scale = args.radius_scale.value_or(1.0);
+  if (!(surf.grid_spacing_A > 0) || !std::isfinite(surf.grid_spacing_A)) throw InputError("--spacing must be > 0 A");
+  if (!(scale > 0) || !std::isfinite(scale)) throw InputError("--radius-scale must be > 0");
+  if (!std::isfinite(surf.isovalue)) throw InputError("--isovalue must be a finite number");
+  for (size_t i = 0; i < s.atom_count(); ++i)
+    if (mask[i]) surf.atoms.push_back({s.position[i], scale * radii.radius_A[i], Rgb{0.8f, 0.8f, 0.8f}, int32_t(i)});
+  const bool empty_iso = !(surf.isovalue > 0);
+  std::vector<MeshResult> results;
+  std::vector<std::string> notes;
+  if (empty_iso) notes.push_back("isovalue <= 0: the surface is empty (D > 0 everywhere)");
+  for (const std::string& m : {std::string("vdb"), std::string("rt")}) {
+    if (empty_iso || surf.atoms.empty()) break;
+    if (args.mesher != m && args.mesher != "both") continue;
+    MeshResult r;
+    r.mesher = m;
+    if (m == "vdb") {
+      VdbMeshStats st;
+      r.mesh = gaussian_mesh_vdb(surf, &st);
+      r.density_s = st.density_seconds;
+      r.mesh_s = st.mesh_seconds;
+      r.vdb_bytes = st.vdb_bytes;
+      r.dense_bytes = st.dense_bytes;
+    } else {
+      gpu::GaussianMeshStats st;
+      try {
+        r.mesh = gpu::gaussian_surface_mesh(surf, &st);
+      } catch (const DeviceError& e) {
+        if (args.mesher != "both") throw;
+        notes.push_back(std::string("rt mesher unavailable: ") + e.what());
+        continue;
+      }
+      r.density_s = st.density_s;
+      r.mesh_s = st.mc_s;
+      r.dense_bytes = uint64_t(st.layout.point_count()) * 4;
+    }
+    r.area_A2 = mesh_area_A2(r.mesh);
+    results.push_back(std::move(r));
+  }
+  if (!results.empty() && results[0].mesh.triangle_count() == 0)
+    notes.push_back("no triangles: the isovalue is above the density everywhere (an empty surface)");
+  if (!args.export_mesh.empty()) {
+    if (results.empty()) throw InputError("--export-mesh: there is no mesh to write");
+    if (ends_with(args.export_mesh, ".ply"))
+      write_ply(args.export_mesh, results[0].mesh);
+    else if (ends_with(args.export_mesh, ".obj"))
+      write_obj(args.export_mesh, results[0].mesh);
+    else
+      throw InputError("--export-mesh '" + args.export_mesh + "': the file must end in .ply or .obj");
+  }
+  if (!args.export_vdb.empty()) {
+    if (!ends_with(args.export_vdb, ".vdb"))
+      throw InputError("--export-vdb '" + args.export_vdb + "': the file must end in .vdb");
+    if (surf.atoms.empty() || empty_iso) throw InputError("--export-vdb: there is no density to write");
+    write_density_vdb(*compute_density_vdb(surf).grid, args.export_vdb);
+  }
+  const double total = results.empty() ? 0.0 : results[0].area_A2;
+  if (args.json) {
+    nlohmann::json meshes = nlohmann::json::array();
+    for (const MeshResult& r : results)
+      meshes.push_back({{"mesher", r.mesher},
+                        {"area_A2", r.area_A2},
+                        {"triangles", r.mesh.triangle_count()},
+                        {"vertices", r.mesh.vertex_count()},
+                        {"density_s", r.density_s},
+                        {"mesh_s", r.mesh_s},
+                        {"vdb_bytes", r.vdb_bytes},
+                        {"dense_bytes", r.dense_bytes}});
+    nlohmann::json j = {{"structure", args.path},  {"model", args.model},
+                        {"surface", "gaussian"},   {"probe_A", nullptr},
+                        {"radii", args.radii},     {"selection", args.selection},
+                        {"method", "mesh"},        {"atoms", surf.atoms.size()},
+                        {"fallback_radii", fallbacks}, {"radius_scale", scale},
+                        {"isovalue", surf.isovalue}, {"spacing_A", surf.grid_spacing_A},
+                        {"cutoff_sigmas", surf.cutoff_sigmas},
+                        {"truncation_error", gaussian_truncation_error(surf.cutoff_sigmas)},
+                        {"total_area_A2", total},  {"meshes", meshes},
+                        {"notes", notes}};
+    std::printf("%s\n", j.dump().c_str());
+    return 0;
+  }
+  std::printf("structure: %s (model %d)\n", args.path.c_str(), args.model);
+  std::printf("surface: gaussian (D = sum exp(-d^2 / 2 alpha^2) = %g, alpha = %g x radius, cutoff %g alpha: "
+              "truncation <= %.2g per atom)\n",
+              surf.isovalue, scale, surf.cutoff_sigmas, gaussian_truncation_error(surf.cutoff_sigmas));
+  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(args.radii).c_str(), fallbacks);
+  std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), surf.atoms.size(), s.atom_count());
+  std::printf("grid spacing: %g A\n", surf.grid_spacing_A);
+  for (const MeshResult& r : results)
+    std::printf("mesh %-3s: area %.4f A^2, %zu triangles, density %.4f s, mesh %.4f s%s\n", r.mesher.c_str(),
+                r.area_A2, r.mesh.triangle_count(), r.density_s, r.mesh_s,
+                r.vdb_bytes ? (", VDB " + std::to_string(r.vdb_bytes >> 10) + " KiB vs dense " +
+                               std::to_string(r.dense_bytes >> 10) + " KiB").c_str()
+                            : "");
+  for (const std::string& n : notes) std::printf("note: %s\n", n.c_str());
+  std::printf("total area: %.6f A^2 (%s mesh)\n", total, results.empty() ? "no" : results[0].mesher.c_str());
+  return 0;
+}
+
 int run_area(const AreaArgs& args) {
   // Surfaces and their options.
   const bool gaussian_opts = args.spacing_A || args.radius_scale || args.isovalue;
-  if (args.surface == "gaussian") throw InputError("--surface gaussian: not implemented yet");
+  const bool gaussian = args.surface == "gaussian";
   if (args.surface == "ses") throw InputError("--surface ses: not implemented yet");
-  if (args.surface != "vdw" && args.surface != "sas")
-    throw InputError("--surface '" + args.surface + "': expected vdw or sas (gaussian and ses are not implemented yet)");
-  if (gaussian_opts)
+  if (args.surface != "vdw" && args.surface != "sas" && !gaussian)
+    throw InputError("--surface '" + args.surface + "': expected vdw, sas or gaussian (ses is not implemented yet)");
+  if (gaussian_opts && !gaussian)
     throw InputError(std::string(args.spacing_A ? "--spacing" : args.radius_scale ? "--radius-scale" : "--isovalue") +
                      " applies to --surface gaussian only");
+  if (!gaussian && (args.mesher != "vdb" || !args.export_mesh.empty() || !args.export_vdb.empty()))
+    throw InputError(std::string(!args.export_vdb.empty() ? "--export-vdb"
+                                 : args.export_mesh.empty() ? "--mesher"
+                                                            : "--export-mesh") +
+                     " applies to --surface gaussian only");
+  if (args.mesher != "vdb" && args.mesher != "rt" && args.mesher != "both")
+    throw InputError("--mesher '" + args.mesher + "': expected vdb, rt or both");
+  if (gaussian && args.probe_A) throw InputError("--probe does not apply to --surface gaussian");
   const bool sas = args.surface == "sas";
   if (!sas && args.probe_A) throw InputError("--probe applies to --surface sas only (the vdw surface has no probe)");
   const double probe_A = sas ? args.probe_A.value_or(1.4) : 0.0;
@@ -72,16 +205,25 @@ int run_area(const AreaArgs& args) {
   if (args.threads < 0) throw InputError("--threads must be >= 0");
   const auto limit = limit_threads(args.threads);
 
+  // The Gaussian surface uses the element radii by default, as `ocular render` does.
+  const std::string radii_set = gaussian && !args.radii_given ? "bondi" : args.radii;
   std::optional<RadiiTable> table;
-  if (args.radii != "protor" && args.radii != "bondi") table = load_radii_table(args.radii);
+  if (radii_set != "protor" && radii_set != "bondi") table = load_radii_table(radii_set);
 
   LoadOptions opt;
   opt.model = args.model;
   Structure s = load_structure(args.path, opt);
   std::vector<uint8_t> mask = evaluate_selection(s, args.selection);
-  AtomRadii radii = args.radii == "protor"  ? assign_protor_radii(s)
-                    : args.radii == "bondi" ? assign_element_radii(s)
-                                            : assign_table_radii(s, *table);
+  AtomRadii radii = radii_set == "protor"  ? assign_protor_radii(s)
+                    : radii_set == "bondi" ? assign_element_radii(s)
+                                           : assign_table_radii(s, *table);
+  if (gaussian) {
+    size_t fallbacks = 0;
+    for (size_t i = 0; i < s.atom_count(); ++i) fallbacks += mask[i] && radii.from_fallback[i];
+    AreaArgs g = args;
+    g.radii = radii_set;
+    return run_gaussian_area(g, s, mask, radii, fallbacks);
+  }
 
   std::vector<uint32_t> atoms;
   std::vector<Vec3d> centers;
@@ -168,19 +310,27 @@ Runner add_area_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "area", "Exact van der Waals or solvent-accessible surface area of a structure (total and per atom)");
   cmd->add_option("structure", args->path, "Structure file (.pdb/.cif/.ent, optionally .gz)")->required();
-  cmd->add_option("--surface", args->surface, "vdw | sas (gaussian, ses: not implemented yet)")->capture_default_str();
+  cmd->add_option("--surface", args->surface, "vdw | sas | gaussian (ses: not implemented yet)")->capture_default_str();
   cmd->add_option("--probe", args->probe_A, "Probe radius for --surface sas, A [default: 1.4]");
-  cmd->add_option("--radii", args->radii, "protor | bondi | FILE with lines 'RESNAME ATOMNAME RADIUS' ('*' = any residue)")
-      ->capture_default_str();
+  cmd->add_option("--radii", args->radii,
+                  "protor | bondi | FILE with lines 'RESNAME ATOMNAME RADIUS' ('*' = any residue) [default: protor; "
+                  "bondi for gaussian]")
+      ->each([args](const std::string&) { args->radii_given = true; });
   cmd->add_option("--selection", args->selection, "Atoms to include (default: FreeSASA's: no HETATM, no hydrogens)")
       ->capture_default_str();
   cmd->add_option("--model", args->model, "Model number (1-based)")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")->capture_default_str();
   cmd->add_flag("--per-atom", args->per_atom, "Also print each atom's area");
   cmd->add_flag("--json", args->json, "Print one JSON line");
-  cmd->add_option("--spacing", args->spacing_A, "Grid spacing, A (--surface gaussian only)");
-  cmd->add_option("--radius-scale", args->radius_scale, "Gaussian width / atom radius (--surface gaussian only)");
-  cmd->add_option("--isovalue", args->isovalue, "Density isovalue (--surface gaussian only)");
+  cmd->add_option("--spacing", args->spacing_A, "Grid spacing, A (--surface gaussian only) [default: 1.0]");
+  cmd->add_option("--radius-scale", args->radius_scale,
+                  "Gaussian width / atom radius (--surface gaussian only) [default: 1.0]");
+  cmd->add_option("--isovalue", args->isovalue, "Density isovalue (--surface gaussian only) [default: 0.5]");
+  cmd->add_option("--mesher", args->mesher, "gaussian: vdb (OpenVDB volumeToMesh, CPU), rt (OpenCL marching cubes) or both")
+      ->capture_default_str();
+  cmd->add_option("--export-mesh", args->export_mesh, "gaussian: write the (first) mesh as .ply or .obj");
+  cmd->add_option("--export-vdb", args->export_vdb,
+                  "gaussian: write the density as an OpenVDB FloatGrid (.vdb, sparse: voxels within the cutoff)");
   return [args] { return run_area(*args); };
 }
 

@@ -167,8 +167,10 @@ int run_render(const RenderArgs& args) {
     const AoMethod method = gpu::realtime_ao_method(scene.ao.method);
     frame = backend.render(geometry, camera, scene, method, &st);
     if (args.stats) print_rt_stats(st);
-    std::snprintf(buf, sizeof buf, "%zu primitives, rt, AO %s, %.3f s", geometry.spheres.size() + geometry.cylinders.size(),
-                  to_string(method), st.total_s);
+    std::snprintf(buf, sizeof buf, "%zu primitives + %zu Gaussian surface%s (%zu triangles), rt, AO %s, %.3f s",
+                  geometry.spheres.size() + geometry.cylinders.size(), geometry.gaussian_surfaces.size(),
+                  geometry.gaussian_surfaces.size() == 1 ? "" : "s", size_t(st.mesh_triangles), to_string(method),
+                  st.total_s);
     summary = buf;
   } else {
     EmbreeDevice device;

@@ -9,6 +9,7 @@ add_library(ocular_common STATIC
   frame.cpp
   gaussian_surface.cpp
   image_io.cpp
+  mesh_io.cpp
   metric_names.cpp
   protor_radii.cpp
   representation.cpp

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "cpu_ref/gaussian_implicit.h"
 #include "cpu_ref/ray_cylinder.h"
 #include "cpu_ref/ray_sphere.h"
 
@@ -24,7 +25,19 @@ struct DoubleRayContext {
   RTCIntersectContext base;
   Vec3d org;  // local frame
   Vec3d dir;
+  // The exact t and primitive of the last Gaussian-surface hit accepted (the winner when
+  // the final geomID is the Gaussian geometry: every later accepted hit is nearer).
+  double gaussian_t = 0;
+  unsigned gaussian_prim = RTC_INVALID_GEOMETRY_ID;
 };
+
+// Outward-rounded float box of a double box.
+void set_float_bounds(RTCBounds* o, const Bounds3d& b) {
+  auto down = [](double x) { return std::nextafter(float(x), -std::numeric_limits<float>::infinity()); };
+  auto up = [](double x) { return std::nextafter(float(x), std::numeric_limits<float>::infinity()); };
+  o->lower_x = down(b.lo.x); o->lower_y = down(b.lo.y); o->lower_z = down(b.lo.z);
+  o->upper_x = up(b.hi.x); o->upper_y = up(b.hi.y); o->upper_z = up(b.hi.z);
+}
 
 void set_float_ray(RTCRay* r, const Vec3d& org, const Vec3d& dir, double tmin, double tmax) {
   r->org_x = float(org.x); r->org_y = float(org.y); r->org_z = float(org.z);
@@ -51,8 +64,6 @@ EmbreeDevice::~EmbreeDevice() {
 
 EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geometry) {
   auto t0 = std::chrono::steady_clock::now();
-  if (!geometry.gaussian_surfaces.empty())
-    throw InputError("the reference backend cannot render Gaussian surfaces yet (representation \"gaussian\")");
   Bounds3d b = geometry.bounds();
   shift_ = b.empty() ? Vec3d{0, 0, 0} : b.center();
   if (!b.empty()) {
@@ -102,11 +113,26 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geomet
     cylinder_geom_ = rtcAttachGeometry(scene_, g);
     rtcReleaseGeometry(g);
   }
+  for (const GaussianSurfacePrim& gs : geometry.gaussian_surfaces) {
+    auto gi = std::make_unique<GaussianImplicit>(gs, shift_);
+    if (!gi->empty()) gaussians_.push_back(std::move(gi));
+  }
+  if (!gaussians_.empty()) {
+    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, unsigned(gaussians_.size()));
+    rtcSetGeometryUserData(g, this);
+    rtcSetGeometryBoundsFunction(g, gaussian_bounds_cb, this);
+    rtcSetGeometryIntersectFunction(g, gaussian_intersect_cb);
+    rtcSetGeometryOccludedFunction(g, gaussian_occluded_cb);
+    rtcCommitGeometry(g);
+    gaussian_geom_ = rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+  }
   rtcCommitScene(scene_);
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-EmbreeScene::~EmbreeScene() {
+EmbreeScene::~EmbreeScene() {  // out of line: GaussianImplicit is complete here
   if (scene_) rtcReleaseScene(scene_);
 }
 
@@ -156,6 +182,43 @@ void EmbreeScene::cylinder_occluded_cb(const RTCOccludedFunctionNArguments* args
     r->tfar = -std::numeric_limits<float>::infinity();
 }
 
+void EmbreeScene::gaussian_bounds_cb(const RTCBoundsFunctionArguments* args) {
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  Bounds3d b = self->gaussians_[args->primID]->local_bounds();
+  const double pad = 1e-6 * (1.0 + std::max({std::fabs(b.lo.x), std::fabs(b.lo.y), std::fabs(b.lo.z),
+                                             std::fabs(b.hi.x), std::fabs(b.hi.y), std::fabs(b.hi.z)}));
+  b.lo -= Vec3d{pad, pad, pad};
+  b.hi += Vec3d{pad, pad, pad};
+  set_float_bounds(args->bounds_o, b);
+}
+
+void EmbreeScene::gaussian_intersect_cb(const RTCIntersectFunctionNArguments* args) {
+  if (!args->valid[0]) return;
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  auto* ctx = reinterpret_cast<DoubleRayContext*>(args->context);
+  RTCRayHit* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);  // N == 1: rtcIntersect1 only
+  double t;
+  if (!self->gaussians_[args->primID]->intersect(ctx->org, ctx->dir, double(rh->ray.tnear), double(rh->ray.tfar), &t))
+    return;
+  ctx->gaussian_t = t;
+  ctx->gaussian_prim = args->primID;
+  rh->ray.tfar = float(t);
+  rh->hit.Ng_x = 0; rh->hit.Ng_y = 0; rh->hit.Ng_z = 1;  // the normal is evaluated exactly afterwards
+  rh->hit.u = 0; rh->hit.v = 0;
+  rh->hit.primID = args->primID;
+  rh->hit.geomID = args->geomID;
+  rh->hit.instID[0] = args->context->instID[0];
+}
+
+void EmbreeScene::gaussian_occluded_cb(const RTCOccludedFunctionNArguments* args) {
+  if (!args->valid[0]) return;
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  const auto* ctx = reinterpret_cast<const DoubleRayContext*>(args->context);
+  RTCRay* r = reinterpret_cast<RTCRay*>(args->ray);
+  if (self->gaussians_[args->primID]->occluded(ctx->org, ctx->dir, double(r->tnear), double(r->tfar)))
+    r->tfar = -std::numeric_limits<float>::infinity();
+}
+
 bool EmbreeScene::intersect(const Ray& ray, double tmin, double tmax, SurfaceHit* hit) const {
   DoubleRayContext ctx;
   rtcInitIntersectContext(&ctx.base);
@@ -180,6 +243,13 @@ bool EmbreeScene::intersect(const Ray& ray, double tmin, double tmax, SurfaceHit
     n = normalize(ctx.org + ctx.dir * t - s.c);
     hit->albedo = sphere_color_[prim];
     hit->atom_id = sphere_id_[prim];
+  } else if (rh.hit.geomID == gaussian_geom_) {
+    const GaussianImplicit& gs = *gaussians_[ctx.gaussian_prim];
+    t = ctx.gaussian_t;
+    const GaussianSample smp = gs.sample(ctx.org + ctx.dir * t);
+    n = smp.outward_normal(-ray.dir);
+    hit->albedo = smp.color;
+    hit->atom_id = smp.atom_id;
   } else {
     const LocalCylinder& c = cylinders_[prim];
     CylinderHit h;

@@ -1,7 +1,10 @@
 // The reference backend's lowering of SceneGeometry into Embree 3: the one place where
 // primitives become Embree geometry. Spheres use Embree's native sphere primitive for
 // traversal; cylinders are user geometry with an exact double-precision intersector.
-// Every reported hit is recomputed in double precision on the winning primitive, so t,
+// Gaussian density surfaces are user geometry (one primitive per surface) whose callbacks
+// run the exact root finder of cpu_ref/gaussian_implicit.h (double precision, guaranteed
+// first crossing); their hits carry the analytic normal, the density-weighted color and
+// the dominant atom. Every reported hit is recomputed in double precision on the winning primitive, so t,
 // the position and the normal are exact (to double rounding), not Embree's float.
 // Geometry is stored relative to the center of its bounds (camera-relative numerics):
 // a molecule 1e5 A from the origin renders like one at the origin.
@@ -9,12 +12,15 @@
 #include <embree3/rtcore.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "common/camera.h"
 #include "common/geometry.h"
 
 namespace ocular {
+
+class GaussianImplicit;
 
 // RAII Embree device; Embree errors become DeviceError.
 class EmbreeDevice {
@@ -55,7 +61,8 @@ class EmbreeScene {
 
   double build_seconds() const { return build_seconds_; }
   const Vec3d& origin_shift() const { return shift_; }
-  size_t primitive_count() const { return spheres_.size() + cylinders_.size(); }
+  // Spheres, cylinders and Gaussian surfaces (one each).
+  size_t primitive_count() const { return spheres_.size() + cylinders_.size() + gaussians_.size(); }
 
  private:
   struct LocalSphere { Vec3d c; double r; };
@@ -63,15 +70,20 @@ class EmbreeScene {
   static void cylinder_bounds_cb(const struct RTCBoundsFunctionArguments* args);
   static void cylinder_intersect_cb(const struct RTCIntersectFunctionNArguments* args);
   static void cylinder_occluded_cb(const struct RTCOccludedFunctionNArguments* args);
+  static void gaussian_bounds_cb(const struct RTCBoundsFunctionArguments* args);
+  static void gaussian_intersect_cb(const struct RTCIntersectFunctionNArguments* args);
+  static void gaussian_occluded_cb(const struct RTCOccludedFunctionNArguments* args);
 
   RTCScene scene_ = nullptr;
-  unsigned sphere_geom_ = RTC_INVALID_GEOMETRY_ID, cylinder_geom_ = RTC_INVALID_GEOMETRY_ID;
+  unsigned sphere_geom_ = RTC_INVALID_GEOMETRY_ID, cylinder_geom_ = RTC_INVALID_GEOMETRY_ID,
+           gaussian_geom_ = RTC_INVALID_GEOMETRY_ID;
   Vec3d shift_;
   double extent_ = 1;
   std::vector<LocalSphere> spheres_;
   std::vector<LocalCylinder> cylinders_;
   std::vector<Rgb> sphere_color_, cylinder_color_;
   std::vector<int32_t> sphere_id_, cylinder_id_;
+  std::vector<std::unique_ptr<GaussianImplicit>> gaussians_;  // non-empty surfaces, local frame
   double build_seconds_ = 0;
 };
 

@@ -54,6 +54,7 @@ std::string ao_parameters(AoMethod m, const AoSpec& s, const AoVolume* v) {
 struct RtRenderer::Impl {
   EglContext context;  // first: created before and destroyed after every GL object
   GlyphPass glyphs;
+  MeshPass mesh;
   AoPasses ao;
   GlProgram shade{"fullscreen_vs.glsl", "shade_fs.glsl"};
   GlVertexArray vao = make_vertex_array();
@@ -61,6 +62,7 @@ struct RtRenderer::Impl {
   RenderTargets targets;
   std::vector<float> staging_color, staging_normal_t, staging_albedo, staging_ao;
   std::vector<int32_t> staging_ids;
+  std::vector<PrimitiveVolume> primitives;  // glyphs' then the meshes' proxies
 
   ~Impl() {
     try {
@@ -81,11 +83,16 @@ RtRenderer::~RtRenderer() = default;
 
 const std::string& RtRenderer::gl_renderer() const { return impl_->context.renderer(); }
 const std::string& RtRenderer::gl_version() const { return impl_->context.version(); }
-int RtRenderer::program_builds() const { return impl_->glyphs.program_builds() + impl_->ao.program_builds() + 1; }
+int RtRenderer::program_builds() const { return impl_->glyphs.program_builds() + impl_->mesh.program_builds() + impl_->ao.program_builds() + 1; }
 int RtRenderer::target_allocations() const { return impl_->targets.allocations; }
 
 Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, AoMethod method,
                          const AoVolume* volume, RtStats* stats_out) {
+  return render(geometry, camera, settings, method, volume, nullptr, stats_out);
+}
+
+Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, AoMethod method,
+                         const AoVolume* volume, const RtMeshInput* meshes, RtStats* stats_out) {
   AoPasses::validate(method, settings.ao, volume);
   Impl& I = *impl_;
   I.context.make_current();
@@ -99,6 +106,16 @@ Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, co
   I.targets.ensure(W, H);
   const RtView view = make_rt_view(camera, geometry.bounds());
   I.glyphs.upload(geometry, view.local_origin);
+  const int32_t glyph_prims = int32_t(I.glyphs.volumes().size());
+  I.primitives = I.glyphs.volumes();
+  if (meshes && !meshes->empty()) {
+    I.mesh.upload(*meshes, view.local_origin, glyph_prims);
+    I.primitives.insert(I.primitives.end(), meshes->proxies.begin(), meshes->proxies.end());
+    if (meshes->proxies.empty()) I.primitives.push_back({view.local_origin, 0.0});  // proxy 0 stands in
+  } else {
+    I.mesh.upload(RtMeshInput{}, view.local_origin, glyph_prims);
+  }
+  st.mesh_triangles = I.mesh.triangle_count();
   I.view_ubo.upload(&view.uniforms, sizeof(ViewUniforms));
   I.view_ubo.bind_uniform(0);
   std::vector<LightGpu> lights;
@@ -117,11 +134,12 @@ Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, co
 
   t = Clock::now();
   I.glyphs.draw(I.targets);
+  I.mesh.draw(I.targets);
   glFinish();
   st.geometry_s = seconds_since(t);
 
   t = Clock::now();
-  I.ao.run(method, settings.ao, view, I.targets, volume, I.glyphs.volumes());
+  I.ao.run(method, settings.ao, view, I.targets, volume, I.primitives);
   glFinish();
   st.ao_pass_s = seconds_since(t);
 
@@ -201,6 +219,8 @@ Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, co
   if (stats_out) {
     st.ao_volume_s = stats_out->ao_volume_s;  // the caller's, kept
     st.cl_device = stats_out->cl_device;
+    st.density_s = stats_out->density_s;
+    st.mc_s = stats_out->mc_s;
     *stats_out = st;
   }
   return frame;

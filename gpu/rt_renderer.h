@@ -11,6 +11,7 @@
 #include "common/geometry.h"
 #include "common/scene.h"
 #include "gpu/ao_volume.h"
+#include "gpu/rt_mesh_pass.h"
 
 namespace ocular::gpu {
 
@@ -21,6 +22,9 @@ struct RtStats {
   double ao_pass_s = 0;      // the AO approximation pass (incl. blur)
   double shade_s = 0;        // lighting/composite pass
   double readback_s = 0;     // AOV planes back to the host
+  double density_s = 0;      // Gaussian surfaces: OpenCL density maps (rt_backend)
+  double mc_s = 0;           // Gaussian surfaces: OpenCL marching cubes incl. readback (rt_backend)
+  size_t mesh_triangles = 0; // triangles drawn by the mesh pass
   double total_s = 0;
   std::string gl_renderer;   // GL_RENDERER string
   std::string cl_device;     // OpenCL device (object-space AO only)
@@ -44,6 +48,12 @@ class RtRenderer {
   // stats->ao_volume_s and cl_device are left for the caller (the volume is its input).
   Frame render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, AoMethod method,
                const AoVolume* volume, RtStats* stats = nullptr);
+  // The same with triangle meshes (the Gaussian surfaces, gpu/rt_mesh_pass.h) drawn into
+  // the G-buffer after the glyphs; `meshes` may be null. With object-space AO, `volume`
+  // must hold the meshes' proxies after the glyphs (rt_backend.cpp does this).
+  // stats->density_s and mc_s are left for the caller, like ao_volume_s.
+  Frame render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, AoMethod method,
+               const AoVolume* volume, const RtMeshInput* meshes, RtStats* stats);
 
   const std::string& gl_renderer() const;
   const std::string& gl_version() const;

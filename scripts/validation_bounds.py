@@ -9,7 +9,9 @@ Usage (from the repository root):
 The bounds must hold at both sizes (CI runs the quarter size). Rules (scenes/validation/README.md):
   all methods: coverage_iou >= 0.9999, depth_mae_A <= 0.002, depth_p99_A <= 0.001,
                normal_mean_deg <= 0.02, normal_p99_deg <= 0.01 (the two backends share the
-               camera and intersect the same primitives; measured ~1e-5 A, ~1e-3 deg);
+               camera and intersect the same primitives; measured ~1e-5 A, ~1e-3 deg),
+               each widened to 1.5 x the measurement (coverage: measurement - 0.002) where
+               rt approximates the geometry (the Gaussian surface's mesh);
   each approximation: ao_mae <= 1.05 * max + 0.003, ao_pearson >= min - 0.03,
                ao_bias within [min - 0.02, max + 0.02], flip_mean <= 1.05 * max + 0.003,
                ssim >= min - 0.01;
@@ -69,8 +71,20 @@ def main(reports):
     for path in sorted(glob.glob("scenes/validation/*.json")):
         s = json.load(open(path))
         name = s["validate"]["name"]
-        exp = {"all": {"coverage_iou": {"min": 0.9999}, "depth_mae_A": {"max": 0.002}, "depth_p99_A": {"max": 0.001},
-                       "normal_mean_deg": {"max": 0.02}, "normal_p99_deg": {"max": 0.01}}}
+        # Geometry: the fixed bounds for glyphs (both backends intersect the same
+        # primitives), widened to 1.5 x the measurement where rt approximates the geometry
+        # itself (the Gaussian surface: a marching-cubes mesh against the exact level set).
+        geo = collections.defaultdict(list)
+        for (scene, _), v in vals.items():
+            if scene == name:
+                for k in ("coverage_iou", "depth_mae_A", "depth_p99_A", "normal_mean_deg", "normal_p99_deg"):
+                    geo[k] += v[k]
+        cov = min(geo["coverage_iou"])
+        exp = {"all": {"coverage_iou": {"min": 0.9999 if cov >= 0.99995 else down(cov - 0.002)},
+                       "depth_mae_A": {"max": max(0.002, up(1.5 * max(geo["depth_mae_A"])))},
+                       "depth_p99_A": {"max": max(0.001, up(1.5 * max(geo["depth_p99_A"])))},
+                       "normal_mean_deg": {"max": max(0.02, up(1.5 * max(geo["normal_mean_deg"])))},
+                       "normal_p99_deg": {"max": max(0.01, up(1.5 * max(geo["normal_p99_deg"])))}}}
         for method in s["validate"].get("ao_methods", ["object", "screen", "darkening", "none"]):
             v = vals[(name, method)]
             if not v:

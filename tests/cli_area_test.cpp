@@ -1,7 +1,7 @@
 // End-to-end tests of `ocular area`: text and JSON output, every parameter printed, the
 // per-atom list summing to the total, closed forms through the command line, and one
-// clear error line for each bad input. Skips (with a message) while the command is not
-// registered in the `ocular` binary.
+// clear error line for each bad input; the Gaussian surface's mesh area (OpenVDB mesher,
+// CPU) against a single atom's sphere, and mesh export.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -21,8 +21,7 @@ bool area_registered() {
   static const bool yes = run_ocular("area --help").exit_code == 0;
   return yes;
 }
-#define REQUIRE_AREA_COMMAND() \
-  if (!area_registered()) GTEST_SKIP() << "`ocular area` is not registered in this build"
+#define REQUIRE_AREA_COMMAND() ASSERT_TRUE(area_registered()) << "`ocular area` is not registered in this build"
 
 std::string structure(const std::string& f) { return "'" + scenes_dir() + "/structures/" + f + "'"; }
 
@@ -119,7 +118,12 @@ TEST(CliArea, EmptySelectionIsStatedNotAnError) {
 TEST(CliArea, BadInputsGiveOneLine) {
   REQUIRE_AREA_COMMAND();
   std::string s = structure("1crn.pdb");
-  expect_input_error(run_ocular("area " + s + " --surface gaussian"), "not implemented yet");
+  expect_input_error(run_ocular("area " + s + " --surface gaussian --probe 1"), "--probe does not apply");
+  expect_input_error(run_ocular("area " + s + " --surface gaussian --spacing 0"), "--spacing");
+  expect_input_error(run_ocular("area " + s + " --surface gaussian --mesher foo"), "--mesher 'foo'");
+  expect_input_error(run_ocular("area " + s + " --mesher rt"), "--mesher applies to --surface gaussian");
+  expect_input_error(run_ocular("area " + s + " --surface gaussian --export-mesh x.stl"), "x.stl");
+  expect_input_error(run_ocular("area " + s + " --surface gaussian --spacing 0.0001"), "GiB");
   expect_input_error(run_ocular("area " + s + " --surface ses"), "not implemented yet");
   expect_input_error(run_ocular("area " + s + " --surface foo"), "--surface 'foo'");
   expect_input_error(run_ocular("area " + s + " --spacing 0.5"), "--spacing applies to --surface gaussian");
@@ -149,6 +153,46 @@ TEST(CliArea, RadiiFileChangesTheArea) {
   ASSERT_EQ(q.exit_code, 0) << q.err;
   EXPECT_EQ(nlohmann::json::parse(q.out)["fallback_radii"], 1);
   EXPECT_NE(q.err.find("warning"), std::string::npos) << q.err;
+}
+
+// One atom: the Gaussian surface is the sphere of radius alpha sqrt(-2 ln I); the mesh
+// area converges to its area (second order in the spacing), and the mesh exports.
+TEST(CliArea, GaussianSingleAtomMeshAreaConverges) {
+  REQUIRE_AREA_COMMAND();
+  std::string dir = make_temp_dir("cli_area_gauss");
+  write_file(dir + "/one.pdb", "ATOM      1  CA  ALA A   1       1.000   2.000   3.000  1.00  0.00           C\nEND\n");
+  const double alpha = 1.5 * 1.70, iso = 0.3;
+  const double R = alpha * std::sqrt(-2 * std::log(iso)), exact = 4 * kPi * R * R;
+  double last_err = 1e9;
+  for (double h : {R / 5, R / 10, R / 20}) {
+    char opts[160];
+    std::snprintf(opts, sizeof opts, " --surface gaussian --radius-scale 1.5 --isovalue 0.3 --spacing %.6f --json", h);
+    CommandResult r = run_ocular("area '" + dir + "/one.pdb'" + opts);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["surface"], "gaussian");
+    EXPECT_EQ(j["radii"], "bondi");
+    EXPECT_EQ(j["meshes"][0]["mesher"], "vdb");
+    const double err = std::abs(j["total_area_A2"].get<double>() - exact) / exact;
+    EXPECT_LT(err, 0.03) << h;
+    EXPECT_LT(err, last_err * 0.5) << h;  // second order: about 4x per halving
+    last_err = err;
+  }
+  CommandResult e = run_ocular("area '" + dir + "/one.pdb' --surface gaussian --export-mesh '" + dir + "/one.ply'");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_TRUE(file_exists(dir + "/one.ply"));
+  CommandResult v = run_ocular("area '" + dir + "/one.pdb' --surface gaussian --export-vdb '" + dir + "/one.vdb'");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_TRUE(file_exists(dir + "/one.vdb"));
+  expect_input_error(run_ocular("area '" + dir + "/one.pdb' --surface gaussian --export-vdb '" + dir + "/x.raw'"),
+                     "x.raw");
+  expect_input_error(run_ocular("area '" + dir + "/one.pdb' --export-vdb '" + dir + "/x.vdb'"), "--export-vdb applies");
+  EXPECT_NE(e.out.find("mesh vdb"), std::string::npos) << e.out;
+  // An isovalue above the density everywhere: an empty surface, stated.
+  CommandResult z = run_ocular("area '" + dir + "/one.pdb' --surface gaussian --isovalue 2 --json");
+  ASSERT_EQ(z.exit_code, 0) << z.err;
+  EXPECT_EQ(nlohmann::json::parse(z.out)["total_area_A2"], 0.0);
+  EXPECT_NE(z.out.find("empty surface"), std::string::npos) << z.out;
 }
 
 }  // namespace

@@ -154,6 +154,18 @@ std::string area_table(const Json& areas) {
        "<th>exact Å²</th><th>exact, radii to 0.01 Å</th><th>peer</th><th>peer Å²</th><th>rel. diff</th>"
        "<th>exact s</th><th>peer s</th></tr>";
   for (const Json& a : areas) {
+    if (a["surface"] == "gaussian") {
+      s << "<tr><td>" << a["representation"] << " (gaussian)</td><td>gaussian (I = " << value_text(a.value("isovalue", Json()))
+        << ", H = " << value_text(a.value("spacing_A", Json())) << " Å)</td><td>" << a["atoms"]
+        << "</td><td></td><td colspan=\"2\">no exact area</td><td colspan=\"5\">";
+      for (const Json& m : a["meshes"])
+        s << html_escape(m["mesher"].get<std::string>()) << " mesh " << fmt(m["area_A2"].get<double>(), "%.4f") << " Å² ("
+          << m["triangles"] << " triangles, " << fmt(m["time_s"].get<double>(), "%.3f") << " s); ";
+      if (a.contains("rel_diff_rt_vs_vdb")) s << "rt vs vdb " << fmt(a["rel_diff_rt_vs_vdb"].get<double>(), "%+.2e");
+      if (a.contains("note")) s << html_escape(a["note"].get<std::string>());
+      s << "</td></tr>";
+      continue;
+    }
     s << "<tr><td>" << a["representation"] << " (" << html_escape(a["type"].get<std::string>()) << ")</td><td>"
       << html_escape(a["surface"].get<std::string>()) << "</td><td>" << a["atoms"] << "</td><td>"
       << value_text(a["probe_A"]) << "</td><td>" << fmt(a["exact_A2"].get<double>(), "%.4f") << "</td><td>"

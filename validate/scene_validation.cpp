@@ -31,13 +31,8 @@ int scaled(int n, double s) { return std::max(16, int(std::lround(n * s))); }
 
 // rt's camera moved sideways by `pixels` pixels at the distance of the scene's center.
 Camera shifted_camera(const Camera& c, const SceneGeometry& g, double pixels) {
-  Bounds3d b;
-  for (const SpherePrim& s : g.spheres) b.add(s.center);
-  for (const CylinderPrim& cy : g.cylinders) {
-    b.add(cy.p0);
-    b.add(cy.p1);
-  }
-  const Vec3d center = (b.lo + b.hi) * 0.5;
+  const Bounds3d b = g.bounds();  // every primitive, Gaussian surfaces included
+  const Vec3d center = b.empty() ? c.eye() + c.forward() : b.center();
   const double dist = std::max(1e-3, dot(center - c.eye(), c.forward()));
   const double px_A = c.projection() == Projection::Orthographic
                           ? c.ortho_height_A() / c.height()

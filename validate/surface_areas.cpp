@@ -12,6 +12,10 @@
 #include <iterator>
 
 #include "common/element_data.h"
+#include "common/representation.h"
+#include "common/triangle_mesh.h"
+#include "cpu_ref/vdb_density.h"
+#include "gpu/gaussian_surface_mesher.h"
 #include "common/error.h"
 #include "common/selection.h"
 #include "common/sphere_union_area.h"
@@ -80,12 +84,53 @@ Json run_peer(const std::vector<Vec3d>& c, const std::vector<double>& r_rounded,
   return out;
 }
 
+// A Gaussian surface has no exact area: the two meshers (the reference's OpenVDB
+// volumeToMesh, the real-time OpenCL marching cubes) on the same grid, side by side.
+Json gaussian_areas(const Scene& scene, size_t k) {
+  Scene one = scene;
+  one.representations = {scene.representations[k]};
+  const SceneGeometry g = build_geometry(one);
+  Json e = {{"representation", k}, {"type", "gaussian"}, {"surface", "gaussian"}};
+  if (g.gaussian_surfaces.empty()) {
+    e["atoms"] = 0;
+    e["meshes"] = Json::array();
+    e["note"] = "empty surface";
+    return e;
+  }
+  const GaussianSurfacePrim& surf = g.gaussian_surfaces[0];
+  e["atoms"] = surf.atoms.size();
+  e["isovalue"] = surf.isovalue;
+  e["spacing_A"] = surf.grid_spacing_A;
+  Json meshes = Json::array();
+  VdbMeshStats vs;
+  const TriangleMesh vdb = gaussian_mesh_vdb(surf, &vs);
+  const double a_vdb = mesh_area_A2(vdb);
+  meshes.push_back({{"mesher", "vdb"}, {"area_A2", a_vdb}, {"triangles", vdb.triangle_count()},
+                    {"time_s", vs.density_seconds + vs.mesh_seconds}});
+  try {
+    gpu::GaussianMeshStats rs;
+    const TriangleMesh rt = gpu::gaussian_surface_mesh(surf, &rs);
+    const double a_rt = mesh_area_A2(rt);
+    meshes.push_back({{"mesher", "rt"}, {"area_A2", a_rt}, {"triangles", rt.triangle_count()},
+                      {"time_s", rs.density_s + rs.mc_s}});
+    if (a_vdb > 0) e["rel_diff_rt_vs_vdb"] = (a_rt - a_vdb) / a_vdb;
+  } catch (const DeviceError& err) {
+    e["note"] = std::string("rt mesher unavailable: ") + err.what();
+  }
+  e["meshes"] = meshes;
+  return e;
+}
+
 }  // namespace
 
 Json surface_areas(const Scene& scene, const AreaOptions& opt) {
   Json out = Json::array();
   for (size_t k = 0; k < scene.representations.size(); ++k) {
     const Representation& rep = scene.representations[k];
+    if (rep.type == ReprType::Gaussian) {
+      out.push_back(gaussian_areas(scene, k));
+      continue;
+    }
     if (rep.type != ReprType::Spacefill && rep.type != ReprType::Sas) continue;
     const StructureSource& src = scene.structures.at(size_t(rep.structure));
     if (!src.data) throw InputError("surface areas: structure not loaded: " + src.path);

@@ -2,8 +2,10 @@
 // defines a surface of a union of spheres (spacefill: the van der Waals surface; sas: the
 // solvent-accessible surface), its exact area (common/sphere_union_area.h) with the
 // scene's own radii, and the same atoms and radii given to FreeSASA (Debian `freesasa`,
-// Lee–Richards) as an external peer, with the relative difference. Sticks and
-// ball-and-stick define no such surface and are left out.
+// Lee–Richards) as an external peer, with the relative difference. A gaussian
+// representation has no exact area: its entry gives the mesh areas of the reference's
+// OpenVDB mesher and of the real-time marching cubes on the same grid, and their relative
+// difference. Sticks and ball-and-stick define no surface and are left out.
 //
 // FreeSASA reads the radii from the occupancy column of a PDB file written for it
 // (--radius-from-occupancy), which holds two decimals: the peer is compared with the
@@ -27,7 +29,10 @@ struct AreaOptions {
 // `scene`: structures loaded (common/representation.h load_scene_structures). An array
 // of {"representation", "type", "surface", "atoms", "probe_A", "exact_A2",
 // "exact_rounded_A2", "exact_time_s", "peer"} with "peer" = {"name", "method", "slices",
-// "probe_A", "area_A2", "rel_diff", "time_s"} or null (with "peer_note" saying why).
+// "probe_A", "area_A2", "rel_diff", "time_s"} or null (with "peer_note" saying why); for a
+// gaussian representation {"representation", "type", "surface", "atoms", "isovalue",
+// "spacing_A", "meshes": [{"mesher", "area_A2", "triangles", "time_s"}],
+// "rel_diff_rt_vs_vdb"}.
 nlohmann::json surface_areas(const Scene& scene, const AreaOptions& options = {});
 
 }  // namespace ocular::validate
