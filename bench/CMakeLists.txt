@@ -23,3 +23,10 @@ endif()
 # Real-time backend frame times per stage (PoCL + llvmpipe here; a GPU elsewhere).
 add_executable(ocular_rt_frame_bench rt_frame_bench.cpp)
 target_link_libraries(ocular_rt_frame_bench PRIVATE ocular_gpu ocular_common nlohmann_json::nlohmann_json)
+
+# The Gaussian surface's speed/accuracy trade: mesh area vs exact SAS, image error vs the
+# exact implicit surface, and atoms-vs-time scaling (JSON lines; plot_gaussian.py plots them).
+add_executable(ocular_gaussian_bench gaussian_bench.cpp)
+target_link_libraries(ocular_gaussian_bench PRIVATE ocular_validate ocular_cpu_ref ocular_gpu ocular_common
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(ocular_gaussian_bench PRIVATE OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,6 +10,7 @@ add_library(ocular_cpu_ref STATIC
   hemisphere_sampling.cpp
   ray_cylinder.cpp
   ray_sphere.cpp
+  ray_triangle.cpp
   reference_renderer.cpp
   vdb_density.cpp
 )

@@ -10,6 +10,7 @@
 #include "cpu_ref/gaussian_implicit.h"
 #include "cpu_ref/ray_cylinder.h"
 #include "cpu_ref/ray_sphere.h"
+#include "cpu_ref/ray_triangle.h"
 
 namespace ocular {
 
@@ -127,6 +128,33 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geomet
     rtcCommitGeometry(g);
     gaussian_geom_ = rtcAttachGeometry(scene_, g);
     rtcReleaseGeometry(g);
+  }
+  for (const TriangleMesh& tm : geometry.meshes) {
+    if (tm.triangle_count() == 0) continue;
+    for (uint32_t i : tm.indices)
+      if (i >= tm.vertex_count()) throw InputError("triangle mesh: a vertex index is out of range");
+    LocalMesh m;
+    m.positions.reserve(tm.vertex_count());
+    for (size_t v = 0; v < tm.vertex_count(); ++v) m.positions.push_back(tm.world_position(v) - shift_);
+    m.normals = tm.normals;
+    m.colors = tm.colors;
+    m.atom_ids = tm.atom_ids;
+    m.indices = tm.indices;
+    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                           3 * sizeof(float), m.positions.size()));
+    for (size_t v = 0; v < m.positions.size(); ++v) {
+      vb[3 * v] = float(m.positions[v].x);
+      vb[3 * v + 1] = float(m.positions[v].y);
+      vb[3 * v + 2] = float(m.positions[v].z);
+    }
+    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                              3 * sizeof(unsigned), m.indices.size() / 3));
+    for (size_t i = 0; i < m.indices.size(); ++i) ib[i] = m.indices[i];
+    rtcCommitGeometry(g);
+    m.geom = rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+    meshes_.push_back(std::move(m));
   }
   rtcCommitScene(scene_);
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -250,6 +278,12 @@ bool EmbreeScene::intersect(const Ray& ray, double tmin, double tmax, SurfaceHit
     n = smp.outward_normal(-ray.dir);
     hit->albedo = smp.color;
     hit->atom_id = smp.atom_id;
+  } else if (rh.hit.geomID != cylinder_geom_) {
+    const LocalMesh* m = nullptr;
+    for (const LocalMesh& lm : meshes_)
+      if (lm.geom == rh.hit.geomID) m = &lm;
+    if (!m) return false;
+    hit_mesh(*m, prim, ctx.org, ctx.dir, tmin, tmax, rh.hit.u, rh.hit.v, &t, &n, hit);
   } else {
     const LocalCylinder& c = cylinders_[prim];
     CylinderHit h;
@@ -267,6 +301,38 @@ bool EmbreeScene::intersect(const Ray& ray, double tmin, double tmax, SurfaceHit
   hit->position = ray.origin + ray.dir * t;
   hit->normal = n;
   return true;
+}
+
+void EmbreeScene::hit_mesh(const LocalMesh& m, unsigned prim, const Vec3d& org, const Vec3d& dir, double tmin,
+                           double tmax, float u_f, float v_f, double* t, Vec3d* n, SurfaceHit* hit) const {
+  const uint32_t ia = m.indices[3 * prim], ib = m.indices[3 * prim + 1], ic = m.indices[3 * prim + 2];
+  const Vec3d &a = m.positions[ia], &b = m.positions[ib], &c = m.positions[ic];
+  TriangleHit th;
+  double u = u_f, v = v_f;
+  // Exact re-hit; Embree's float answer stands where the double test just misses (an
+  // edge shared with the neighbour, within rounding).
+  if (intersect_triangle(org, dir, a, b, c, tmin, tmax, &th)) {
+    *t = th.t;
+    u = th.u;
+    v = th.v;
+  }
+  const double w = 1 - u - v;
+  if (m.normals.size() == m.positions.size()) {
+    const Vec3f &na = m.normals[ia], &nb = m.normals[ib], &nc = m.normals[ic];
+    *n = Vec3d{na.x, na.y, na.z} * w + Vec3d{nb.x, nb.y, nb.z} * u + Vec3d{nc.x, nc.y, nc.z} * v;
+  }
+  if (!(length(*n) > 0)) *n = cross(b - a, c - a);
+  *n = normalize(*n);
+  if (m.colors.size() == m.positions.size()) {
+    const Rgb &ca = m.colors[ia], &cb = m.colors[ib], &cc = m.colors[ic];
+    hit->albedo = Rgb(float(ca.r * w + cb.r * u + cc.r * v), float(ca.g * w + cb.g * u + cc.g * v),
+                      float(ca.b * w + cb.b * u + cc.b * v));
+  } else {
+    hit->albedo = Rgb(0.8f, 0.8f, 0.8f);
+  }
+  hit->atom_id = 0;
+  if (m.atom_ids.size() == m.positions.size())
+    hit->atom_id = w >= u && w >= v ? m.atom_ids[ia] : u >= v ? m.atom_ids[ib] : m.atom_ids[ic];
 }
 
 bool EmbreeScene::occluded(const Vec3d& origin, const Vec3d& dir, double tmin, double tmax) const {

@@ -4,7 +4,9 @@
 // Gaussian density surfaces are user geometry (one primitive per surface) whose callbacks
 // run the exact root finder of cpu_ref/gaussian_implicit.h (double precision, guaranteed
 // first crossing); their hits carry the analytic normal, the density-weighted color and
-// the dominant atom. Every reported hit is recomputed in double precision on the winning primitive, so t,
+// the dominant atom. Triangle meshes (SceneGeometry::meshes) are Embree triangles; their
+// hits are recomputed in double precision, with the vertex normals, colors interpolated
+// and the atom of the nearest vertex. Every reported hit is recomputed in double precision on the winning primitive, so t,
 // the position and the normal are exact (to double rounding), not Embree's float.
 // Geometry is stored relative to the center of its bounds (camera-relative numerics):
 // a molecule 1e5 A from the origin renders like one at the origin.
@@ -62,11 +64,25 @@ class EmbreeScene {
   double build_seconds() const { return build_seconds_; }
   const Vec3d& origin_shift() const { return shift_; }
   // Spheres, cylinders and Gaussian surfaces (one each).
-  size_t primitive_count() const { return spheres_.size() + cylinders_.size() + gaussians_.size(); }
+  size_t primitive_count() const {
+    size_t n = spheres_.size() + cylinders_.size() + gaussians_.size();
+    for (const LocalMesh& m : meshes_) n += m.indices.size() / 3;
+    return n;
+  }
 
  private:
   struct LocalSphere { Vec3d c; double r; };
   struct LocalCylinder { Vec3d p0, p1; double r; bool cap0, cap1; };
+  struct LocalMesh {
+    unsigned geom = RTC_INVALID_GEOMETRY_ID;
+    std::vector<Vec3d> positions;  // local frame, exactly the mesh's vertices
+    std::vector<Vec3f> normals;
+    std::vector<Rgb> colors;
+    std::vector<int32_t> atom_ids;
+    std::vector<uint32_t> indices;
+  };
+  void hit_mesh(const LocalMesh& m, unsigned prim, const Vec3d& org, const Vec3d& dir, double tmin, double tmax,
+                float u, float v, double* t, Vec3d* n, SurfaceHit* hit) const;
   static void cylinder_bounds_cb(const struct RTCBoundsFunctionArguments* args);
   static void cylinder_intersect_cb(const struct RTCIntersectFunctionNArguments* args);
   static void cylinder_occluded_cb(const struct RTCOccludedFunctionNArguments* args);
@@ -84,6 +100,7 @@ class EmbreeScene {
   std::vector<Rgb> sphere_color_, cylinder_color_;
   std::vector<int32_t> sphere_id_, cylinder_id_;
   std::vector<std::unique_ptr<GaussianImplicit>> gaussians_;  // non-empty surfaces, local frame
+  std::vector<LocalMesh> meshes_;
   double build_seconds_ = 0;
 };
 

@@ -56,6 +56,8 @@ Frame RtBackend::render(const SceneGeometry& geometry, const Camera& camera, con
                         RtStats* stats) {
   if (method == AoMethod::Ray)
     throw InputError("the real-time backend has no ray-traced AO: use --ao object|screen|darkening|none");
+  if (!geometry.meshes.empty())
+    throw InputError("the real-time backend draws the meshes of Gaussian surfaces it builds, not explicit meshes");
   const auto t0 = std::chrono::steady_clock::now();
   Impl& I = *impl_;
   // Gaussian surfaces: OpenCL density map + marching cubes, one mesh per surface (the

@@ -63,6 +63,14 @@ TEST_F(ValidationSuite, EveryMethodWithinItsBounds) {
   ASSERT_GE(scene_count_, 6u);
   ASSERT_EQ(rep["scenes"].size(), scene_count_);
   for (const auto& sc : rep["scenes"]) {
+    // The Gaussian surface's error is the mesh's: rt draws its own mesh exactly as the
+    // reference ray-traces it (float rounding), and that mesh is 1e-2 A off the level set.
+    if (sc.contains("mesh_decomposition")) {
+      const auto& d = sc["mesh_decomposition"];
+      EXPECT_LT(d["rt_vs_ref_mesh"]["depth_mae_A"].get<double>(), 1e-4) << sc["name"];
+      EXPECT_LT(d["rt_vs_ref_mesh"]["normal_mean_deg"].get<double>(), 0.01) << sc["name"];
+      EXPECT_GT(d["ref_mesh_vs_exact"]["depth_mae_A"].get<double>(), 1e-3) << sc["name"];
+    }
     EXPECT_TRUE(sc["reference"]["converged"].get<bool>()) << sc["name"];
     for (const auto& m : sc["methods"]) {
       EXPECT_TRUE(m["pass"].get<bool>()) << sc["name"] << " " << m["ao_method"] << ": " << m["violations"].dump();

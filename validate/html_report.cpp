@@ -274,6 +274,23 @@ std::string html_report(const Json& report, const std::vector<HtmlScene>& scenes
       << " px</p>\n";
     s << "<h3>Metrics</h3>" << metric_table(sc);
     if (sc.contains("areas") && !sc["areas"].empty()) s << "<h3>Surface areas</h3>" << area_table(sc["areas"]);
+    if (sc.contains("mesh_decomposition")) {
+      const Json& d = sc["mesh_decomposition"];
+      s << "<h3>Gaussian surface: mesh error and rasterizer error</h3><p>The reference rendered rt's own "
+           "marching-cubes mesh ("
+        << d["triangles"] << " triangles) as Embree triangles: rt against it is the rasterizer's error alone, "
+                             "it against the exact level set the mesh's.</p><table class=\"metrics\"><tr><th></th>";
+      const char* keys[] = {"coverage_iou", "only_in_ref_px", "only_in_test_px", "depth_mae_A", "depth_p99_A",
+                            "normal_mean_deg", "normal_p99_deg"};
+      for (const char* k : keys) s << "<th>" << k << "</th>";
+      s << "</tr>";
+      for (const char* part : {"rt_vs_ref_mesh", "ref_mesh_vs_exact"}) {
+        s << "<tr><td>" << part << "</td>";
+        for (const char* k : keys) s << "<td>" << value_text(d[part][k]) << "</td>";
+        s << "</tr>";
+      }
+      s << "</table>";
+    }
     // Side by side: one row per AOV, the reference first, then every method.
     s << "<h3>Images</h3><table class=\"grid\"><tr><th>ref</th>";
     for (const Json& m : sc["methods"]) s << "<th>rt " << html_escape(m["ao_method"].get<std::string>()) << "</th>";

@@ -17,6 +17,7 @@
 #include "validate/metrics_json.h"
 #include "validate/png_data_uri.h"
 #include "validate/reference_cache.h"
+#include "gpu/gaussian_surface_mesher.h"
 
 namespace ocular::validate {
 
@@ -101,6 +102,45 @@ std::vector<HtmlFigure> heat_maps(const Frame& ref, const Frame& test, const Dif
   out.push_back({"ꟻLIP error", png_data_uri(sequential_map(flip.error_map, w, h, 1.0)),
                  {ColorBar::Sequential, 0, 1, ""}});
   return out;
+}
+
+Json geometry_metrics(const ImageMetrics& m) {
+  auto v = [](const std::optional<double>& x) { return x && std::isfinite(*x) ? Json(*x) : Json(nullptr); };
+  return {{"coverage_iou", v(m.coverage_iou)},       {"only_in_ref_px", v(m.only_in_ref_px)},
+          {"only_in_test_px", v(m.only_in_test_px)}, {"depth_mae_A", v(m.depth_mae_A)},
+          {"depth_p99_A", v(m.depth_p99_A)},         {"normal_mean_deg", v(m.normal_mean_deg)},
+          {"normal_p99_deg", v(m.normal_p99_deg)}};
+}
+
+// A Gaussian surface's geometric error in two parts: the reference renders the real-time
+// backend's own marching-cubes mesh (Embree triangles, 1 sample per pixel, no AO), so
+// rt against that image is the rasterizer's error alone (same triangles), and that image
+// against the exact level set is the mesh's (discretization) error alone.
+Json mesh_decomposition(const SceneGeometry& geometry, const Camera& camera, const Camera& rt_camera,
+                        const Scene& scene, const Frame& ref_exact, gpu::RtBackend& rt) {
+  const auto t0 = Clock::now();
+  SceneGeometry mg;
+  mg.spheres = geometry.spheres;
+  mg.cylinders = geometry.cylinders;
+  size_t triangles = 0;
+  for (const GaussianSurfacePrim& s : geometry.gaussian_surfaces) {
+    mg.meshes.push_back(gpu::gaussian_surface_mesh(s));
+    triangles += mg.meshes.back().triangle_count();
+  }
+  EmbreeDevice device;
+  EmbreeScene embree(device, mg);
+  Scene flat = scene;
+  flat.ao.method = AoMethod::None;
+  ReferenceOptions o;
+  o.spp = 1;
+  o.min_spp = 1;
+  o.ao_rays_per_sample = 1;
+  const Frame ref_mesh = render_reference(embree, camera, flat, o);
+  const Frame rt_flat = rt.render(geometry, rt_camera, scene, AoMethod::None);
+  return {{"triangles", triangles},
+          {"rt_vs_ref_mesh", geometry_metrics(compare_frames(ref_mesh, rt_flat))},
+          {"ref_mesh_vs_exact", geometry_metrics(compare_frames(ref_exact, ref_mesh))},
+          {"time_s", seconds_since(t0)}};
 }
 
 }  // namespace
@@ -253,6 +293,7 @@ SceneValidation validate_scene(Scene scene, const std::string& name, const std::
     if (!d.ao_diff.empty()) hm.ao_error = histogram(d.ao_diff, -0.5, 0.5, 50);
     out.html.methods.push_back(std::move(hm));
   }
+  if (!geometry.gaussian_surfaces.empty()) j["mesh_decomposition"] = mesh_decomposition(geometry, camera, rt_camera, scene, ref, rt);
   j["pass"] = out.pass;
   return out;
 }
