@@ -30,3 +30,8 @@ add_executable(ocular_gaussian_bench gaussian_bench.cpp)
 target_link_libraries(ocular_gaussian_bench PRIVATE ocular_validate ocular_cpu_ref ocular_gpu ocular_common
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(ocular_gaussian_bench PRIVATE OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Exact SAS against FreeSASA's Lee-Richards, same atoms, radii and probe (JSON lines).
+add_executable(ocular_area_bench area_bench.cpp)
+target_link_libraries(ocular_area_bench PRIVATE ocular_common nlohmann_json::nlohmann_json)
+target_compile_definitions(ocular_area_bench PRIVATE OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,7 +16,8 @@
 // `ocular render --repr gaussian`), from OpenVDB's volumeToMesh on the reference's sparse
 // density grid (`vdb`, CPU), from the real-time backend's OpenCL marching cubes (`rt`), or
 // both; no exact area exists for it. `--export-mesh` writes the first mesh as PLY or OBJ.
-// `ses` is not implemented yet and says so.
+// `--surface ses`: the analytic Solvent Excluded Surface (common/ses_area.h): exact area
+// (total and per atom) and enclosed volume from the Contour-Buildup patches.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,6 +36,7 @@
 #include "cpu_ref/vdb_density.h"
 #include "gpu/gaussian_surface_mesher.h"
 #include "common/selection.h"
+#include "common/ses_area.h"
 #include "common/sphere_union_area.h"
 #include "common/structure_io.h"
 
@@ -179,13 +181,98 @@ int run_gaussian_area(const AreaArgs& args, const Structure& s, const std::vecto
   return 0;
 }
 
+int run_ses_area(const AreaArgs& args) {
+  if (args.spacing_A || args.radius_scale || args.isovalue || args.mesher != "vdb" || !args.export_mesh.empty() ||
+      !args.export_vdb.empty())
+    throw InputError("--spacing, --radius-scale, --isovalue, --mesher, --export-mesh and --export-vdb apply to "
+                     "--surface gaussian only");
+  const double probe_A = args.probe_A.value_or(1.4);
+  if (!std::isfinite(probe_A) || probe_A < 0 || probe_A > 100)
+    throw InputError("--probe must be a radius between 0 and 100 A");
+  if (args.threads < 0) throw InputError("--threads must be >= 0");
+  const auto limit = limit_threads(args.threads);
+  std::optional<RadiiTable> table;
+  if (args.radii != "protor" && args.radii != "bondi") table = load_radii_table(args.radii);
+  LoadOptions opt;
+  opt.model = args.model;
+  Structure s = load_structure(args.path, opt);
+  std::vector<uint8_t> mask = evaluate_selection(s, args.selection);
+  AtomRadii radii = args.radii == "protor"  ? assign_protor_radii(s)
+                    : args.radii == "bondi" ? assign_element_radii(s)
+                                            : assign_table_radii(s, *table);
+  std::vector<uint32_t> atoms;
+  std::vector<Vec3d> centers;
+  std::vector<double> r;
+  size_t fallbacks = 0;
+  for (size_t i = 0; i < s.atom_count(); ++i) {
+    if (!mask[i]) continue;
+    atoms.push_back(uint32_t(i));
+    centers.push_back(s.position[i]);
+    r.push_back(radii.radius_A[i]);
+    fallbacks += radii.from_fallback[i];
+  }
+  if (fallbacks > 0)
+    std::fprintf(stderr, "ocular: warning: %zu of %zu selected atoms have fallback radii\n", fallbacks, atoms.size());
+  auto t0 = std::chrono::steady_clock::now();
+  SesArea area = ses_area(centers, r, probe_A);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (args.json) {
+    nlohmann::json j = {{"structure", args.path}, {"model", args.model},     {"surface", "ses"},
+                        {"probe_A", probe_A},     {"radii", args.radii},     {"selection", args.selection},
+                        {"method", "exact"},      {"atoms", atoms.size()},   {"fallback_radii", fallbacks},
+                        {"total_area_A2", area.total_A2}, {"volume_A3", area.volume_A3}, {"time_s", seconds},
+                        {"patches", {{"convex_A2", area.convex_A2}, {"saddle_A2", area.saddle_A2},
+                                     {"concave_A2", area.concave_A2}, {"saddles", area.saddle_patches},
+                                     {"concave", area.concave_patches}, {"spindle_saddles", area.spindle_saddles},
+                                     {"overlapping_probes", area.overlapping_probes},
+                                     {"cocircular_probes", area.cocircular_probes},
+                                     {"buried_atoms", area.buried_atoms}}}};
+    if (args.per_atom) {
+      nlohmann::json list = nlohmann::json::array();
+      for (size_t k = 0; k < atoms.size(); ++k) {
+        uint32_t i = atoms[k];
+        const Residue& res = s.residues[s.residue[i]];
+        list.push_back({{"index", i}, {"chain", s.chains[size_t(res.chain)].name}, {"resname", res.name},
+                        {"resid", res.seq_num}, {"name", s.atom_name[i]}, {"radius_A", radii.radius_A[i]},
+                        {"area_A2", area.per_atom_A2[k]}});
+      }
+      j["per_atom"] = std::move(list);
+    }
+    std::printf("%s\n", j.dump().c_str());
+    return 0;
+  }
+  std::printf("structure: %s (model %d)\n", args.path.c_str(), args.model);
+  std::printf("surface: ses (solvent-excluded: probe %.4g A rolled over the atom spheres)\n", probe_A);
+  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(args.radii).c_str(), fallbacks);
+  std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), atoms.size(), s.atom_count());
+  std::printf("method: exact (Contour-Buildup patches: convex, saddle, concave; double precision)\n");
+  if (args.per_atom) {
+    std::printf("%8s %5s %-5s %6s %-5s %8s %12s\n", "index", "chain", "res", "resid", "name", "radius_A", "area_A2");
+    for (size_t k = 0; k < atoms.size(); ++k) {
+      uint32_t i = atoms[k];
+      const Residue& res = s.residues[s.residue[i]];
+      std::printf("%8u %5s %-5s %6d %-5s %8.3f %12.6f\n", i, s.chains[size_t(res.chain)].name.c_str(),
+                  res.name.c_str(), res.seq_num, s.atom_name[i].c_str(), radii.radius_A[i], area.per_atom_A2[k]);
+    }
+  }
+  if (atoms.empty()) std::printf("note: the selection matches no atoms\n");
+  std::printf("patches: convex %.4f, saddle %.4f, concave %.4f A^2; %zu saddles (%zu spindle), %zu concave "
+              "(%zu overlapping, %zu cocircular), %zu buried atoms\n",
+              area.convex_A2, area.saddle_A2, area.concave_A2, area.saddle_patches, area.spindle_saddles,
+              area.concave_patches, area.overlapping_probes, area.cocircular_probes, area.buried_atoms);
+  std::printf("total area: %.6f A^2\n", area.total_A2);
+  std::printf("volume: %.6f A^3\n", area.volume_A3);
+  std::printf("time: %.4f s\n", seconds);
+  return 0;
+}
+
 int run_area(const AreaArgs& args) {
   // Surfaces and their options.
   const bool gaussian_opts = args.spacing_A || args.radius_scale || args.isovalue;
   const bool gaussian = args.surface == "gaussian";
-  if (args.surface == "ses") throw InputError("--surface ses: not implemented yet");
+  if (args.surface == "ses") return run_ses_area(args);
   if (args.surface != "vdw" && args.surface != "sas" && !gaussian)
-    throw InputError("--surface '" + args.surface + "': expected vdw, sas or gaussian (ses is not implemented yet)");
+    throw InputError("--surface '" + args.surface + "': expected vdw, sas, ses or gaussian");
   if (gaussian_opts && !gaussian)
     throw InputError(std::string(args.spacing_A ? "--spacing" : args.radius_scale ? "--radius-scale" : "--isovalue") +
                      " applies to --surface gaussian only");
@@ -310,7 +397,7 @@ Runner add_area_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "area", "Exact van der Waals or solvent-accessible surface area of a structure (total and per atom)");
   cmd->add_option("structure", args->path, "Structure file (.pdb/.cif/.ent, optionally .gz)")->required();
-  cmd->add_option("--surface", args->surface, "vdw | sas | gaussian (ses: not implemented yet)")->capture_default_str();
+  cmd->add_option("--surface", args->surface, "vdw | sas | ses | gaussian")->capture_default_str();
   cmd->add_option("--probe", args->probe_A, "Probe radius for --surface sas, A [default: 1.4]");
   cmd->add_option("--radii", args->radii,
                   "protor | bondi | FILE with lines 'RESNAME ATOMNAME RADIUS' ('*' = any residue) [default: protor; "

@@ -16,6 +16,8 @@ add_library(ocular_common STATIC
   scene.cpp
   scene_json.cpp
   selection.cpp
+  ses_area.cpp
+  ses_contour_buildup.cpp
   sphere_union_area.cpp
   structure_info.cpp
   strict_json.cpp

@@ -12,6 +12,7 @@ add_library(ocular_cpu_ref STATIC
   ray_sphere.cpp
   ray_triangle.cpp
   reference_renderer.cpp
+  ses_level_set.cpp
   vdb_density.cpp
 )
 target_include_directories(ocular_cpu_ref PUBLIC ${PROJECT_SOURCE_DIR})

@@ -124,7 +124,7 @@ TEST(CliArea, BadInputsGiveOneLine) {
   expect_input_error(run_ocular("area " + s + " --mesher rt"), "--mesher applies to --surface gaussian");
   expect_input_error(run_ocular("area " + s + " --surface gaussian --export-mesh x.stl"), "x.stl");
   expect_input_error(run_ocular("area " + s + " --surface gaussian --spacing 0.0001"), "GiB");
-  expect_input_error(run_ocular("area " + s + " --surface ses"), "not implemented yet");
+  expect_input_error(run_ocular("area " + s + " --surface ses --probe -1"), "--probe");
   expect_input_error(run_ocular("area " + s + " --surface foo"), "--surface 'foo'");
   expect_input_error(run_ocular("area " + s + " --spacing 0.5"), "--spacing applies to --surface gaussian");
   expect_input_error(run_ocular("area " + s + " --isovalue 1"), "--isovalue applies to --surface gaussian");
@@ -193,6 +193,27 @@ TEST(CliArea, GaussianSingleAtomMeshAreaConverges) {
   ASSERT_EQ(z.exit_code, 0) << z.err;
   EXPECT_EQ(nlohmann::json::parse(z.out)["total_area_A2"], 0.0);
   EXPECT_NE(z.out.find("empty surface"), std::string::npos) << z.out;
+}
+
+// The SES through the command line: the same keys as the other surfaces plus volume_A3;
+// per-atom areas sum to the total; its area is below the vdW union's.
+TEST(CliArea, SesJsonKeysAndBounds) {
+  REQUIRE_AREA_COMMAND();
+  const std::string s = structure("1crn.pdb");
+  CommandResult r = run_ocular("area " + s + " --surface ses --per-atom --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["surface"], "ses");
+  EXPECT_EQ(j["probe_A"], 1.4);
+  EXPECT_EQ(j["atoms"], 327);
+  ASSERT_TRUE(j.contains("volume_A3"));
+  double sum = 0;
+  for (const auto& a : j["per_atom"]) sum += a["area_A2"].get<double>();
+  EXPECT_NEAR(sum, j["total_area_A2"].get<double>(), 1e-6 * j["total_area_A2"].get<double>());
+  CommandResult v = run_ocular("area " + s + " --surface vdw --json");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_LT(j["total_area_A2"].get<double>(), nlohmann::json::parse(v.out)["total_area_A2"].get<double>());
+  EXPECT_GT(j["volume_A3"].get<double>(), 0.0);
 }
 
 }  // namespace

@@ -1,0 +1,617 @@
+#include "common/ses_contour_buildup.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/error.h"
+
+namespace ocular {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 2 * kPi;
+constexpr double kParallelCross2 = 1e-24;  // |n_j x n_k|^2 below this: parallel axes
+constexpr double kSameCircle = 1e-12;      // plane offsets closer than this: one circle
+constexpr double kOnSphere = 1e-12;        // a crossing point this close to a circle lies on it
+
+double wrap_2pi(double t) {
+  t = std::fmod(t, kTwoPi);
+  return t < 0 ? t + kTwoPi : t;
+}
+
+// Angles about a circle's axis as "diamond" pseudo-angles in [0, 4): monotonic in the
+// true angle, exact at the quadrant boundaries, cheap; atan2 only at the ends of exposed arcs.
+struct Interval {
+  double start, end;      // pseudo-angles, start in [0, 4), end <= start + 4
+  double sx, sy, ex, ey;  // in-plane coordinates of the start and end points
+};
+
+double pseudo_angle(double x, double y) {
+  if (y >= 0) return x >= 0 ? y / (x + y) : 1 - x / (y - x);
+  return x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y);
+}
+
+// True angle in [0, 2 pi] of the point (x, y) whose pseudo-angle is p, consistent with p
+// where rounding puts the two on different sides of 0.
+double true_angle(double p, double x, double y) {
+  if (p >= 4) return kTwoPi;
+  if (p <= 0) return 0;
+  double t = std::atan2(y, x);
+  if (t < 0) t += kTwoPi;
+  if (p > 3 && t < 0.5 * kPi) t += kTwoPi;
+  if (p < 1 && t > 1.5 * kPi) t -= kTwoPi;
+  return t;
+}
+
+struct Circle {
+  Vec3d n, e1, e2;
+  double a = 0, s = 0;
+  bool covered = false;
+  std::vector<Interval> covered_iv;
+};
+
+// Deterministic pole candidates (golden-angle spiral).
+std::vector<Vec3d> spiral(int count) {
+  std::vector<Vec3d> p(static_cast<size_t>(count));
+  const double golden = kPi * (3 - std::sqrt(5.0));
+  for (int i = 0; i < count; ++i) {
+    double z = 1 - (2 * i + 1) / double(count);
+    double rr = std::sqrt(std::max(0.0, 1 - z * z));
+    p[size_t(i)] = {rr * std::cos(golden * i), rr * std::sin(golden * i), z};
+  }
+  return p;
+}
+
+Vec3d choose_pole(const std::vector<Circle>& cs) {
+  static const std::vector<Vec3d> coarse = spiral(32), fine = spiral(2048);
+  Vec3d best{0, 0, 1};
+  double best_m = -1;
+  auto scan = [&](const std::vector<Vec3d>& cand) {
+    for (const Vec3d& S : cand) {
+      double m = HUGE_VAL;
+      for (const Circle& c : cs)
+        if (!c.covered) m = std::min(m, std::fabs(c.a - dot(S, c.n)));
+      if (m > best_m) { best_m = m; best = S; }
+    }
+  };
+  scan(coarse);
+  if (best_m < 0.02) scan(fine);
+  return best;
+}
+
+// Integral of the 1-form w = (x cross dx).N / (1 + x.N) (dw = dA away from -N) along circle
+// c for the parameter interval [t1, t2]. On x(t) = a n + s (e1 cos t + e2 sin t), with
+// N = nu n + rho (e1 cos t0 + e2 sin t0): integrand -a + (a + nu) / (P + Q cos(t - t0)),
+// P = 1 + a nu, Q = s rho, P^2 - Q^2 = (a + nu)^2 (using nu^2 + rho^2 = 1, a^2 + s^2 = 1);
+// antiderivative -a t + sign(a + nu) 2 atan(k tan((t - t0) / 2)), k = |a + nu| / (P + Q).
+struct OneForm {
+  double a, t0, k, sigma;
+  OneForm(const Circle& c, const Vec3d& N) {
+    a = c.a;
+    double nu = dot(N, c.n), m1 = dot(N, c.e1), m2 = dot(N, c.e2);
+    t0 = std::atan2(m2, m1);
+    double P = 1 + c.a * nu, Q = c.s * std::hypot(m1, m2);
+    sigma = c.a + nu >= 0 ? 1.0 : -1.0;
+    k = std::fabs(c.a + nu) / (P + Q);
+  }
+  double H(double u) const {  // 2 atan(k tan(u/2)), continued: H(u + 2 pi) = H(u) + 2 pi
+    double m = std::round(u / kTwoPi);
+    double w = u - kTwoPi * m;
+    return 2 * std::atan2(k * std::sin(0.5 * w), std::cos(0.5 * w)) + kTwoPi * m;
+  }
+  double F(double t) const { return -a * t + sigma * H(t - t0); }
+};
+
+}  // namespace
+
+Vec3d cap_frame_e1(const Vec3d& n) {
+  Vec3d t = std::fabs(n.x) < 0.6 ? Vec3d{1, 0, 0} : (std::fabs(n.y) < 0.6 ? Vec3d{0, 1, 0} : Vec3d{0, 0, 1});
+  return normalize(cross(n, t));
+}
+
+CapRegion exposed_region(const std::vector<SphereCap>& caps) {
+  CapRegion out;
+  const size_t m = caps.size();
+  out.arcs.assign(m, {});
+  if (m == 0) {
+    out.area = 4 * kPi;
+    return out;
+  }
+  std::vector<Circle> cs(m);
+  for (size_t j = 0; j < m; ++j) {
+    cs[j].n = caps[j].n;
+    cs[j].a = caps[j].a;
+    cs[j].s = std::sqrt((1 - caps[j].a) * (1 + caps[j].a));
+    cs[j].e1 = cap_frame_e1(caps[j].n);
+    cs[j].e2 = cross(cs[j].n, cs[j].e1);
+  }
+  auto add = [](Circle& c, const Vec3d& from, const Vec3d& to, bool long_arc) {
+    double sx = dot(from, c.e1), sy = dot(from, c.e2), ex = dot(to, c.e1), ey = dot(to, c.e2);
+    double p1 = pseudo_angle(sx, sy), p2 = pseudo_angle(ex, ey);
+    if (p1 >= 4) p1 = 0;
+    double len = p2 - p1;
+    if (len < 0) len += 4;
+    // The geometry decides whether more than half the circle is covered (robust where the
+    // two crossing points nearly coincide).
+    if (long_arc && len < 1) len = 4;
+    if (!long_arc && len > 3) len = 0;
+    if (len >= 4) { c.covered = true; return; }
+    if (len > 0) c.covered_iv.push_back({p1, p1 + len, sx, sy, ex, ey});
+  };
+  // Pass 0: circles wholly inside another cap (no crossing points needed). Pass 1:
+  // crossing points, only where at least one of the two circles is still exposed.
+  bool everything = false;
+  for (int pass = 0; pass < 2 && !everything; ++pass) {
+    for (size_t j = 0; j < m; ++j) {
+      for (size_t k = j + 1; k < m; ++k) {
+        Circle &cj = cs[j], &ck = cs[k];
+        if (pass == 1 && cj.covered && ck.covered) continue;
+        double g = dot(cj.n, ck.n);
+        if (g < cj.a * ck.a - cj.s * ck.s - 1e-12) continue;  // disjoint caps
+        Vec3d w = cross(cj.n, ck.n);
+        double W2 = length2(w);
+        if (W2 < kParallelCross2) {
+          if (pass == 1) continue;
+          if (g > 0) {
+            if (std::fabs(cj.a - ck.a) <= kSameCircle) ck.covered = true;  // one circle, bounded by j
+            else if (cj.a > ck.a) cj.covered = true;
+            else ck.covered = true;
+          } else if (cj.a + ck.a <= kSameCircle) {
+            everything = true;  // opposite caps that overlap or complement: the whole sphere
+          }
+          continue;
+        }
+        Vec3d u = ck.n * cj.a - cj.n * ck.a;
+        double disc = W2 - length2(u);
+        if (!(disc > 0)) {
+          if (pass == 0) {
+            if (cj.a * g > ck.a) cj.covered = true;
+            if (ck.a * g > cj.a) ck.covered = true;
+          }
+          continue;
+        }
+        if (pass == 0) continue;
+        double root = std::sqrt(disc);
+        Vec3d base = cross(u, w);
+        Vec3d pm = (base - w * root) / W2, pp = (base + w * root) / W2;
+        // Counterclockwise about n_j, circle j enters cap k at pm and leaves at pp; about
+        // n_k, circle k enters cap j at pp and leaves at pm.
+        if (!cj.covered) add(cj, pm, pp, ck.a < cj.a * g);
+        if (!ck.covered) add(ck, pp, pm, cj.a < ck.a * g);
+      }
+    }
+  }
+  bool all_covered = true;
+  for (const Circle& c : cs) all_covered = all_covered && c.covered;
+  if (everything || all_covered) return out;  // union of caps = sphere: area 0
+
+  // Exposed arcs per circle: the gaps of the covered intervals.
+  std::vector<Interval> iv;
+  for (size_t j = 0; j < m; ++j) {
+    Circle& c = cs[j];
+    if (c.covered) continue;
+    iv.clear();
+    for (const Interval& x : c.covered_iv) {
+      if (x.end > 4) {
+        iv.push_back({x.start, 4, x.sx, x.sy, 1, 0});
+        iv.push_back({0, x.end - 4, 1, 0, x.ex, x.ey});
+      } else {
+        iv.push_back(x);
+      }
+    }
+    std::sort(iv.begin(), iv.end(), [](const Interval& a, const Interval& b) { return a.start < b.start; });
+    std::vector<std::pair<double, double>>& gaps = out.arcs[j];
+    double cur = 0, cx = 1, cy = 0;  // end of the covered run so far
+    for (const Interval& x : iv) {
+      if (x.start > cur) gaps.push_back({true_angle(cur, cx, cy), true_angle(x.start, x.sx, x.sy)});
+      if (x.end > cur) { cur = x.end; cx = x.ex; cy = x.ey; }
+    }
+    if (cur < 4) gaps.push_back({true_angle(cur, cx, cy), kTwoPi});
+    for (size_t g = 0; g < gaps.size();)  // rounding in the conversion: drop empty gaps
+      if (!(gaps[g].second > gaps[g].first)) gaps.erase(gaps.begin() + long(g)); else ++g;
+    if (gaps.size() >= 2 && gaps.front().first == 0 && gaps.back().second == kTwoPi && !iv.empty()) {
+      gaps.back().second = kTwoPi + gaps.front().second;  // one arc across t = 0
+      gaps.erase(gaps.begin());
+    }
+  }
+  // Area by Stokes with one global 1-form (pole S far from every circle), moment by
+  // integral of x dA = 1/2 boundary integral of x cross dx. Each exposed interval is
+  // traversed from t2 to t1 (the cap on the right, the region on the left). On circle c:
+  // x cross x' = s^2 n - a s (e1 cos t + e2 sin t), so the integral over [t1, t2] is
+  // s^2 n (t2 - t1) - a s (e1 (sin t2 - sin t1) - e2 (cos t2 - cos t1)).
+  const Vec3d S = choose_pole(cs);
+  const Vec3d N = -S;
+  double sum = 0;
+  Vec3d mom{0, 0, 0};
+  for (size_t j = 0; j < m; ++j) {
+    const Circle& c = cs[j];
+    if (c.covered) continue;
+    OneForm f(c, N);
+    for (auto& g : out.arcs[j]) {
+      sum -= f.F(g.second) - f.F(g.first);
+      Vec3d v = c.n * (c.s * c.s * (g.second - g.first)) -
+                (c.e1 * (std::sin(g.second) - std::sin(g.first)) - c.e2 * (std::cos(g.second) - std::cos(g.first))) *
+                    (c.a * c.s);
+      mom -= v * 0.5;
+    }
+  }
+  bool pole_exposed = true;
+  for (const Circle& c : cs)
+    if (!(dot(S, c.n) < c.a)) { pole_exposed = false; break; }
+  out.area = std::clamp(sum + (pole_exposed ? 4 * kPi : 0.0), 0.0, 4 * kPi);
+  out.moment = mom;
+  return out;
+}
+
+namespace {
+
+// Uniform grid over points; queries return every point within a radius (sorted indices).
+struct PointGrid {
+  Vec3d lo;
+  double cell = 1;
+  int64_t dim[3] = {1, 1, 1};
+  std::vector<uint64_t> keys;
+  std::vector<uint32_t> ids;
+  const std::vector<Vec3d>* pts = nullptr;
+
+  int64_t coord(double v, int axis) const {
+    double c = std::floor((v - lo[axis]) / cell);
+    return int64_t(std::clamp(c, 0.0, double(dim[axis] - 1)));
+  }
+  uint64_t key(int64_t x, int64_t y, int64_t z) const {
+    return (uint64_t(z) * uint64_t(dim[1]) + uint64_t(y)) * uint64_t(dim[0]) + uint64_t(x);
+  }
+  void build(const std::vector<Vec3d>& p, double cell_size) {
+    pts = &p;
+    Bounds3d b;
+    for (const Vec3d& c : p) b.add(c);
+    if (p.empty()) return;
+    lo = b.lo;
+    Vec3d ext = b.extent();
+    double ext_max = std::max({ext.x, ext.y, ext.z});
+    cell = std::max({cell_size, ext_max / double(1 << 20), 1e-300});
+    for (int a = 0; a < 3; ++a) dim[a] = std::max<int64_t>(1, int64_t(std::floor(ext[a] / cell)) + 1);
+    std::vector<std::pair<uint64_t, uint32_t>> e(p.size());
+    for (size_t i = 0; i < p.size(); ++i) e[i] = {key(coord(p[i].x, 0), coord(p[i].y, 1), coord(p[i].z, 2)), uint32_t(i)};
+    std::sort(e.begin(), e.end());
+    keys.resize(e.size());
+    ids.resize(e.size());
+    for (size_t i = 0; i < e.size(); ++i) { keys[i] = e[i].first; ids[i] = e[i].second; }
+  }
+  // Candidates within `radius` of c (a superset; the caller tests the distance).
+  void query(const Vec3d& c, double radius, std::vector<uint32_t>& out) const {
+    out.clear();
+    if (keys.empty()) return;
+    int64_t r = std::max<int64_t>(1, int64_t(std::ceil(radius / cell)));
+    int64_t cc[3] = {coord(c.x, 0), coord(c.y, 1), coord(c.z, 2)};
+    int64_t lo_[3], hi_[3];
+    for (int a = 0; a < 3; ++a) { lo_[a] = std::max<int64_t>(0, cc[a] - r); hi_[a] = std::min(dim[a] - 1, cc[a] + r); }
+    for (int64_t z = lo_[2]; z <= hi_[2]; ++z)
+      for (int64_t y = lo_[1]; y <= hi_[1]; ++y) {
+        auto b = std::lower_bound(keys.begin(), keys.end(), key(lo_[0], y, z));
+        auto e = std::upper_bound(b, keys.end(), key(hi_[0], y, z));
+        for (auto it = b; it != e; ++it) out.push_back(ids[size_t(it - keys.begin())]);
+      }
+    std::sort(out.begin(), out.end());
+  }
+};
+
+struct AtomResult {
+  std::vector<uint32_t> cutting;  // neighbors whose SAS spheres cut this one
+  std::vector<SesSaddle> saddles;
+  std::vector<SesConcave> concave;
+};
+
+std::string atoms_text(const std::vector<uint32_t>& a) {
+  std::string s;
+  for (size_t k = 0; k < a.size(); ++k) s += (k ? ", " : "") + std::to_string(a[k]);
+  return s;
+}
+
+}  // namespace
+
+SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vector<double>& radii, double probe_A) {
+  if (centers.size() != radii.size())
+    throw InputError("ses: " + std::to_string(centers.size()) + " centers but " + std::to_string(radii.size()) +
+                     " radii");
+  if (!std::isfinite(probe_A) || probe_A < 0) throw InputError("ses: probe radius must be finite and >= 0");
+  if (centers.size() > size_t(UINT32_MAX)) throw InputError("ses: too many atoms");
+  const size_t n = centers.size();
+  const double p = probe_A;
+  double r_max = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!is_finite(centers[i])) throw InputError("ses: atom " + std::to_string(i) + ": center is not finite");
+    if (!std::isfinite(radii[i]) || !(radii[i] > 0))
+      throw InputError("ses: atom " + std::to_string(i) + ": radius must be finite and > 0 (got " +
+                       std::to_string(radii[i]) + ")");
+    r_max = std::max(r_max, radii[i]);
+  }
+  SesPatches out;
+  out.probe_A = p;
+  out.buried.assign(n, 0);
+  out.convex_unit_area.assign(n, 0.0);
+  out.convex_unit_moment.assign(n, Vec3d{0, 0, 0});
+  if (n == 0) return out;
+  std::vector<double> R(n);
+  for (size_t i = 0; i < n; ++i) R[i] = radii[i] + p;
+  PointGrid grid;
+  grid.build(centers, 2 * r_max + 2 * p);
+  std::vector<AtomResult> per_atom(n);
+
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16), [&](const tbb::blocked_range<size_t>& range) {
+    std::vector<uint32_t> nb;
+    std::vector<SphereCap> caps;
+    std::vector<uint32_t> cap_atom;
+    std::vector<double> cap_d;
+    for (size_t ii = range.begin(); ii != range.end(); ++ii) {
+      const uint32_t i = uint32_t(ii);
+      const Vec3d ci = centers[i];
+      const double Ri = R[i];
+      grid.query(ci, 2 * r_max + 2 * p, nb);
+      caps.clear();
+      cap_atom.clear();
+      cap_d.clear();
+      bool buried = false;
+      for (uint32_t j : nb) {
+        if (j == i) continue;
+        Vec3d D = centers[j] - ci;
+        double Rj = R[j];
+        double d2 = length2(D);
+        if (!(d2 < (Ri + Rj) * (Ri + Rj))) continue;
+        if (d2 == 0) {
+          if (Rj > Ri || (Rj == Ri && j < i)) { buried = true; break; }
+          continue;
+        }
+        double d = std::sqrt(d2);
+        double num = Rj > Ri ? Ri * Ri + (d - Rj) * (d + Rj) : (Ri - Rj) * (Ri + Rj) + d2;
+        double a = num / (2 * Ri * d);
+        if (a <= -1) { buried = true; break; }
+        if (a >= 1) continue;
+        caps.push_back({D / d, a});
+        cap_atom.push_back(j);
+        cap_d.push_back(d);
+      }
+      if (buried) { out.buried[i] = 1; continue; }
+      per_atom[i].cutting = cap_atom;
+      CapRegion reg = exposed_region(caps);
+      out.convex_unit_area[i] = reg.area;
+      out.convex_unit_moment[i] = reg.moment;
+      if (reg.area == 0 && !caps.empty()) {
+        bool any = false;
+        for (auto& a : reg.arcs) any = any || !a.empty();
+        if (!any) { out.buried[i] = 1; continue; }
+      }
+      AtomResult& res = per_atom[i];
+      // Saddles: circles (i, j) with j > i that have exposed arcs.
+      for (size_t c = 0; c < caps.size(); ++c) {
+        uint32_t j = cap_atom[c];
+        if (j < i || reg.arcs[c].empty()) continue;
+        SesSaddle s;
+        s.i = i;
+        s.j = j;
+        double a = caps[c].a, sn = std::sqrt((1 - a) * (1 + a));
+        s.axis = caps[c].n;
+        s.e1 = cap_frame_e1(s.axis);
+        s.e2 = cross(s.axis, s.e1);
+        s.ring_center = ci + s.axis * (Ri * a);
+        s.ring_radius = Ri * sn;
+        // Meridian angles (measured from the direction toward the axis, positive toward j)
+        // of the directions from a probe on the ring to c_i and to c_j.
+        s.theta_i = std::atan2(-a, sn);
+        s.theta_j = std::atan2(cap_d[c] - Ri * a, s.ring_radius);
+        s.arcs = reg.arcs[c];
+        res.saddles.push_back(std::move(s));
+      }
+      // Fixed probes: crossing points of circles (i, j), (i, k), i < j < k, outside every
+      // other cap; cocircular touching sets are emitted once, by their smallest triple.
+      for (size_t c1 = 0; c1 < caps.size(); ++c1) {
+        if (cap_atom[c1] < i || reg.arcs[c1].empty()) continue;
+        for (size_t c2 = 0; c2 < caps.size(); ++c2) {
+          if (cap_atom[c2] <= cap_atom[c1] || reg.arcs[c2].empty()) continue;
+          const SphereCap &A = caps[c1], &B = caps[c2];
+          Vec3d w = cross(A.n, B.n);
+          double W2 = length2(w);
+          if (W2 < kParallelCross2) continue;
+          Vec3d u = B.n * A.a - A.n * B.a;
+          double disc = W2 - length2(u);
+          if (!(disc > 0)) continue;
+          double root = std::sqrt(disc);
+          Vec3d base = cross(u, w);
+          for (int sgn = -1; sgn <= 1; sgn += 2) {
+            Vec3d x = (base + w * (sgn * root)) / W2;
+            std::vector<uint32_t> touch{i, cap_atom[c1], cap_atom[c2]};
+            bool exposed = true;
+            for (size_t l = 0; l < caps.size() && exposed; ++l) {
+              if (l == c1 || l == c2) continue;
+              double e = dot(x, caps[l].n) - caps[l].a;
+              if (e > kOnSphere) exposed = false;
+              else if (e >= -kOnSphere) touch.push_back(cap_atom[l]);
+            }
+            if (!exposed) continue;
+            std::sort(touch.begin() + 1, touch.end());
+            if (touch[1] < i) continue;  // emitted on the sphere of a smaller touching atom
+            // Cocircular: emitted by the two smallest touching atoms whose circles on this
+            // sphere have exposed arcs (at least two pass through an exposed vertex).
+            if (touch.size() > 3) {
+              uint32_t first = UINT32_MAX, second = UINT32_MAX;
+              for (size_t l = 0; l < caps.size(); ++l) {
+                if (reg.arcs[l].empty() || !std::binary_search(touch.begin() + 1, touch.end(), cap_atom[l])) continue;
+                uint32_t a = cap_atom[l];
+                if (a < first) { second = first; first = a; }
+                else if (a < second) second = a;
+              }
+              if (first != cap_atom[c1] || second != cap_atom[c2]) continue;
+            }
+            SesConcave cc;
+            cc.center = ci + x * Ri;
+            // Order the contacts counterclockwise seen from outside the probe sphere.
+            std::vector<Vec3d> dir;
+            Vec3d mean{0, 0, 0};
+            for (uint32_t a : touch) { dir.push_back(normalize(centers[a] - cc.center)); mean += dir.back(); }
+            if (touch.size() == 3) {
+              if (dot(dir[0], cross(dir[1], dir[2])) < 0) std::swap(touch[1], touch[2]);
+            } else {
+              Vec3d mz = normalize(mean), mx = cap_frame_e1(mz), my = cross(mz, mx);
+              std::vector<std::pair<double, uint32_t>> ang;
+              for (size_t k = 0; k < touch.size(); ++k) ang.push_back({std::atan2(dot(dir[k], my), dot(dir[k], mx)), touch[k]});
+              std::sort(ang.begin(), ang.end());
+              for (size_t k = 0; k < touch.size(); ++k) touch[k] = ang[k].second;
+            }
+            cc.atoms = std::move(touch);
+            res.concave.push_back(std::move(cc));
+          }
+        }
+      }
+    }
+  });
+  for (size_t i = 0; i < n; ++i) {
+    for (auto& s : per_atom[i].saddles) out.saddles.push_back(std::move(s));
+    for (auto& c : per_atom[i].concave) out.concave.push_back(std::move(c));
+  }
+  for (const SesSaddle& s : out.saddles) out.spindle_saddles += s.ring_radius < p;
+  for (const SesConcave& c : out.concave) out.cocircular_probes += c.atoms.size() > 3;
+
+  // Probe-probe overlaps and the singularity checks.
+  if (p > 0 && !out.concave.empty()) {
+    std::vector<Vec3d> qc(out.concave.size());
+    for (size_t k = 0; k < qc.size(); ++k) qc[k] = out.concave[k].center;
+    PointGrid pg;
+    pg.build(qc, 2 * p);
+    std::vector<std::vector<uint32_t>> atom_saddles(n);
+    for (size_t k = 0; k < out.saddles.size(); ++k) {
+      atom_saddles[out.saddles[k].i].push_back(uint32_t(k));
+      atom_saddles[out.saddles[k].j].push_back(uint32_t(k));
+    }
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, out.concave.size(), 16), [&](const tbb::blocked_range<size_t>& range) {
+      std::vector<uint32_t> cand, near_atoms, arcs_seen;
+      std::vector<Vec3d> samples;
+      for (size_t k = range.begin(); k != range.end(); ++k) {
+        SesConcave& P = out.concave[k];
+        const Vec3d q = P.center;
+        pg.query(q, 2 * p, cand);
+        std::vector<std::pair<Vec3d, double>> pcaps;  // (axis, cos of the angular radius)
+        for (uint32_t o : cand) {
+          if (o == k) continue;
+          Vec3d D = qc[o] - q;
+          double d = length(D);
+          if (d < 2 * p && d > 0) {
+            P.overlaps.push_back(o);
+            pcaps.push_back({D / d, d / (2 * p)});
+          }
+        }
+        const size_t m = P.atoms.size();
+        std::vector<Vec3d> dir(m);
+        for (size_t a = 0; a < m; ++a) dir[a] = normalize(centers[P.atoms[a]] - q);
+        // Consistency: no fixed-probe cap reaches the part of an edge that is not beyond a
+        // cusp (such edge points are saddle points, never inside a probe ball).
+        for (size_t a = 0; a < m && !pcaps.empty(); ++a) {
+          const uint32_t ia = P.atoms[a], ib = P.atoms[(a + 1) % m];
+          Vec3d ax = normalize(centers[ib] - centers[ia]);
+          Vec3d rel = q - centers[ia];
+          Vec3d perp = rel - ax * dot(rel, ax);
+          double pl = length(perp);
+          Vec3d va = dir[a], vb = dir[(a + 1) % m];
+          for (int t = 1; t < 8; ++t) {
+            Vec3d v = normalize(va * (8.0 - t) + vb * double(t));
+            if (pl > 0 && dot(q + v * p - centers[ia], perp) / pl <= 1e-9 * p) continue;  // at or beyond the cusp
+            for (uint32_t o : P.overlaps)
+              if (length2(q - qc[o] + v * p) < p * p * (1 - 1e-9))
+                throw InputError("ses: singular SES not handled: the probe touching atoms " + atoms_text(P.atoms) +
+                                 " is cut by another fixed probe across its saddle edge " + std::to_string(ia) +
+                                 "-" + std::to_string(ib));
+          }
+        }
+        // Sample points of the polygon outside the fixed caps (barycentric grid, step 1/6,
+        // on each fan triangle, vertices excluded).
+        samples.clear();
+        const int N = 6;
+        for (size_t f = 1; f + 1 < m; ++f)
+          for (int u = 0; u <= N; ++u)
+            for (int v = 0; u + v <= N; ++v) {
+              int w = N - u - v;
+              if (u == N || v == N || w == N) continue;
+              Vec3d dv = normalize(dir[0] * double(u) + dir[f] * double(v) + dir[f + 1] * double(w));
+              bool in_cap = false;
+              for (auto& pc : pcaps) in_cap = in_cap || dot(dv, pc.first) > pc.second;
+              if (!in_cap) samples.push_back(q + dv * p);
+            }
+        if (samples.empty()) continue;
+        grid.query(q, r_max + 3 * p, near_atoms);
+        // Probes rolling freely on an SAS sphere: the nearest position to x on sphere a is
+        // the radial projection y; strictly closer than p and exposed: not handled.
+        for (uint32_t a : near_atoms) {
+          if (out.buried[a] || length(centers[a] - q) >= R[a] + 2 * p) continue;
+          for (const Vec3d& x : samples) {
+            Vec3d dx = x - centers[a];
+            double l = length(dx);
+            if (!(std::fabs(l - R[a]) < p * (1 - 1e-7)) || l == 0) continue;
+            Vec3d y = centers[a] + dx * (R[a] / l);
+            bool exposed = true;
+            for (uint32_t b : per_atom[a].cutting)
+              if (length2(y - centers[b]) < R[b] * R[b] * (1 - 1e-9)) { exposed = false; break; }
+            if (exposed)
+              throw InputError("ses: singular SES not handled: the concave patch of the probe touching atoms " +
+                               atoms_text(P.atoms) + " is entered by the probe rolling on atom " + std::to_string(a));
+          }
+        }
+        // Probes rolling along arcs that do not end at this probe.
+        arcs_seen.clear();
+        for (uint32_t a : near_atoms) {
+          if (length(centers[a] - q) >= R[a] + 2 * p) continue;
+          for (uint32_t si : atom_saddles[a]) arcs_seen.push_back(si);
+        }
+        std::sort(arcs_seen.begin(), arcs_seen.end());
+        arcs_seen.erase(std::unique(arcs_seen.begin(), arcs_seen.end()), arcs_seen.end());
+        for (uint32_t si : arcs_seen) {
+          const SesSaddle& s = out.saddles[si];
+          const bool own = std::find(P.atoms.begin(), P.atoms.end(), s.i) != P.atoms.end() &&
+                           std::find(P.atoms.begin(), P.atoms.end(), s.j) != P.atoms.end();
+          Vec3d qr = q - s.ring_center;
+          double tq = wrap_2pi(std::atan2(dot(qr, s.e2), dot(qr, s.e1)));
+          // Cheap bound: the ring must come within 2 p of q.
+          double zq = dot(qr, s.axis);
+          double sq = std::sqrt(std::max(0.0, length2(qr) - zq * zq));
+          if (zq * zq + (sq - s.ring_radius) * (sq - s.ring_radius) >= 4 * p * p) continue;
+          // Azimuths of the ring positions closer than 2 p to q: |psi - tq| < omega.
+          double K = sq > 0 ? (zq * zq + sq * sq + s.ring_radius * s.ring_radius - 4 * p * p) / (2 * sq * s.ring_radius)
+                            : -2.0;
+          double omega = K <= -1 ? kPi : std::acos(std::min(1.0, K));
+          for (auto& arc : s.arcs) {
+            if (omega < kPi) {
+              double lo = wrap_2pi(tq - omega - arc.first);
+              bool meets = lo + 2 * omega >= kTwoPi || lo <= arc.second - arc.first;  // window meets the arc
+              if (!meets) continue;
+            }
+            if (own) {
+              double e1 = std::fabs(std::remainder(arc.first - tq, kTwoPi));
+              double e2 = std::fabs(std::remainder(arc.second - tq, kTwoPi));
+              if (std::min(e1, e2) < 1e-7) continue;  // the arc ends here: its far end's cap covers it
+            }
+            for (const Vec3d& xs : samples) {
+              Vec3d x = xs - s.ring_center;
+              double z = dot(x, s.axis);
+              Vec3d pr = x - s.axis * z;
+              double sr = length(pr);
+              double t = wrap_2pi(std::atan2(dot(pr, s.e2), dot(pr, s.e1)));
+              double off = wrap_2pi(t - arc.first);
+              if (!(off > 1e-12 && off < arc.second - arc.first - 1e-12)) continue;
+              double dist2 = z * z + (sr - s.ring_radius) * (sr - s.ring_radius);
+              if (dist2 < p * p * (1 - 1e-7))
+                throw InputError("ses: singular SES not handled: the concave patch of the probe touching atoms " +
+                                 atoms_text(P.atoms) + " is entered by the probe rolling over atoms " +
+                                 std::to_string(s.i) + " and " + std::to_string(s.j));
+            }
+          }
+        }
+      }
+    });
+  }
+  return out;
+}
+
+}  // namespace ocular
