@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/circle_angles.h"
 #include "common/error.h"
 
 namespace ocular {
@@ -24,29 +25,9 @@ double wrap_2pi(double t) {
   return t < 0 ? t + kTwoPi : t;
 }
 
-// Angles about a circle's axis as "diamond" pseudo-angles in [0, 4): monotonic in the
-// true angle, exact at the quadrant boundaries, cheap; atan2 only at the ends of exposed arcs.
-struct Interval {
-  double start, end;      // pseudo-angles, start in [0, 4), end <= start + 4
-  double sx, sy, ex, ey;  // in-plane coordinates of the start and end points
-};
-
-double pseudo_angle(double x, double y) {
-  if (y >= 0) return x >= 0 ? y / (x + y) : 1 - x / (y - x);
-  return x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y);
-}
-
-// True angle in [0, 2 pi] of the point (x, y) whose pseudo-angle is p, consistent with p
-// where rounding puts the two on different sides of 0.
-double true_angle(double p, double x, double y) {
-  if (p >= 4) return kTwoPi;
-  if (p <= 0) return 0;
-  double t = std::atan2(y, x);
-  if (t < 0) t += kTwoPi;
-  if (p > 3 && t < 0.5 * kPi) t += kTwoPi;
-  if (p < 1 && t > 1.5 * kPi) t -= kTwoPi;
-  return t;
-}
+using circle_angles::Interval;
+using circle_angles::pseudo_angle;
+using circle_angles::true_angle;
 
 struct Circle {
   Vec3d n, e1, e2;
