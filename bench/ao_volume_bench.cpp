@@ -26,6 +26,7 @@
 #include <sys/stat.h>
 #include <vector>
 
+#include "bench/bench_util.h"
 #include "common/default_scene.h"
 #include "common/error.h"
 #include "common/representation.h"
@@ -76,16 +77,7 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-bool file_exists(const std::string& p) {
-  struct stat st;
-  return stat(p.c_str(), &st) == 0;
-}
-
-std::string resolve_path(const std::string& p) {
-  if (file_exists(p)) return p;
-  std::string alt = std::string(OCULAR_SOURCE_DIR) + "/" + p;
-  return file_exists(alt) ? alt : p;
-}
+std::string resolve_path(const std::string& p) { return bench::resolve_source_path(p, OCULAR_SOURCE_DIR); }
 
 // The library path: load_structure -> scene_for_structure -> build_geometry.
 SceneGeometry geometry_of(const std::string& path, ReprType repr, size_t* atoms) {

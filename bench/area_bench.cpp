@@ -25,11 +25,7 @@ using namespace ocular::bench;
 
 namespace {
 
-std::string resolve(const std::string& p) {
-  if (std::filesystem::exists(p)) return p;
-  const std::string s = std::string(OCULAR_SOURCE_DIR) + "/" + p;
-  return std::filesystem::exists(s) ? s : p;
-}
+std::string resolve(const std::string& p) { return resolve_source_path(p, OCULAR_SOURCE_DIR); }
 
 // FreeSASA on `pdb` (decompressed copy for .gz) with `slices`: {area, best-of-3 seconds}.
 bool freesasa(const std::string& pdb, int slices, double* area, double* seconds) {

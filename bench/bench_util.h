@@ -2,12 +2,17 @@
 // peak RSS, JSON-line output.
 #pragma once
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
 #include <iostream>
 #include <limits>
+#include <string>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 namespace ocular::bench {
@@ -49,6 +54,39 @@ inline double loadavg_1m() {
 inline void emit(const json& j) {
   std::cout << j.dump() << "\n";
   std::cout.flush();
+}
+
+inline bool file_exists(const std::string& p) {
+  struct stat st {};
+  return stat(p.c_str(), &st) == 0;
+}
+
+// A structure path as given, when it exists (or is absolute), else relative to the
+// source tree `source_dir` (benchmarks run from the build folder find scenes/ there).
+inline std::string resolve_source_path(const std::string& p, const std::string& source_dir) {
+  if (file_exists(p) || (!p.empty() && p[0] == '/')) return p;
+  const std::string alt = source_dir + "/" + p;
+  return file_exists(alt) ? alt : p;
+}
+
+// The machine part of every benchmark's "meta" line: date (UTC), CPU model, hardware threads.
+inline json machine_meta() {
+  json m;
+  m["bench"] = "meta";
+  char date[32];
+  std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  m["date_utc"] = date;
+  std::string cpu;
+  std::ifstream ci("/proc/cpuinfo");
+  for (std::string line; std::getline(ci, line);)
+    if (line.rfind("model name", 0) == 0) {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  m["cpu"] = cpu;
+  m["hardware_threads"] = std::thread::hardware_concurrency();
+  return m;
 }
 
 // Rounded for readability in the JSON (NaN stays NaN -> null).

@@ -100,16 +100,7 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-bool file_exists(const std::string& p) {
-  struct stat st;
-  return stat(p.c_str(), &st) == 0;
-}
-
-std::string resolve_path(const std::string& p) {
-  if (file_exists(p)) return p;
-  std::string alt = std::string(OCULAR_SOURCE_DIR) + "/" + p;
-  return file_exists(alt) ? alt : p;
-}
+std::string resolve_path(const std::string& p) { return resolve_source_path(p, OCULAR_SOURCE_DIR); }
 
 std::string name_of(const std::string& path) {
   size_t s = path.find_last_of('/');
@@ -485,18 +476,7 @@ int main(int argc, char** argv) {
       cl.reset();
     }
 
-    json m;
-    m["bench"] = "meta";
-    char date[32];
-    std::time_t now = std::time(nullptr);
-    std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-    m["date_utc"] = date;
-    std::string cpu;
-    std::ifstream ci("/proc/cpuinfo");
-    for (std::string line; std::getline(ci, line);)
-      if (line.rfind("model name", 0) == 0) { cpu = line.substr(line.find(':') + 2); break; }
-    m["cpu"] = cpu;
-    m["hardware_threads"] = std::thread::hardware_concurrency();
+    json m = machine_meta();
     m["mode"] = o.quick ? "quick" : "full";
     m["only"] = o.only.empty() ? json(nullptr) : json(o.only);
     m["row_budget_s"] = o.row_budget_s;

@@ -269,18 +269,7 @@ json breakdown(const Options& opt, const StructureInfo& info, const EmbreeScene&
 }
 
 void emit_meta(const Options& opt, const std::string& tachyon_exe) {
-  json m;
-  m["bench"] = "meta";
-  char date[32];
-  std::time_t now = std::time(nullptr);
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  m["date_utc"] = date;
-  std::string cpu;
-  std::ifstream ci("/proc/cpuinfo");
-  for (std::string line; std::getline(ci, line);)
-    if (line.rfind("model name", 0) == 0) { cpu = line.substr(line.find(':') + 2); break; }
-  m["cpu"] = cpu;
-  m["hardware_threads"] = std::thread::hardware_concurrency();
+  json m = machine_meta();
   m["threads"] = opt.threads;
   m["width"] = opt.width;
   m["height"] = opt.height;

@@ -1,5 +1,7 @@
 #include "bench/render_bench_options.h"
 
+#include "bench/bench_util.h"
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -47,11 +49,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
   while (std::getline(ss, item, sep))
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-bool file_exists(const std::string& p) {
-  struct stat st {};
-  return stat(p.c_str(), &st) == 0;
 }
 
 }  // namespace
@@ -125,11 +122,7 @@ OcularSamples ocular_samples(int ao_spp, int ao_rays) {
   return s;
 }
 
-std::string resolve_path(const std::string& p) {
-  if (file_exists(p) || (!p.empty() && p[0] == '/')) return p;
-  std::string alt = std::string(OCULAR_SOURCE_DIR) + "/" + p;
-  return file_exists(alt) ? alt : p;
-}
+std::string resolve_path(const std::string& p) { return resolve_source_path(p, OCULAR_SOURCE_DIR); }
 
 std::string basename_no_ext(const std::string& p) {
   std::string b = p.substr(p.find_last_of('/') == std::string::npos ? 0 : p.find_last_of('/') + 1);
