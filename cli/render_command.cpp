@@ -66,7 +66,7 @@ Scene make_scene(const RenderArgs& args) {
     if (!args.repr.empty()) {
       ReprType t;
       if (!parse_repr_type(args.repr, &t))
-        throw InputError("--repr '" + args.repr + "': unknown representation (spacefill, sas, sticks, ball-and-stick, gaussian)");
+        throw InputError("--repr '" + args.repr + "': unknown representation (spacefill, sas, sticks, ball-and-stick, gaussian, ses)");
       scene.representations[0].type = t;
     }
   } else if (ends_with(args.input, ".json")) {
@@ -75,7 +75,7 @@ Scene make_scene(const RenderArgs& args) {
   } else {
     ReprType t = ReprType::Spacefill;
     if (!args.repr.empty() && !parse_repr_type(args.repr, &t))
-      throw InputError("--repr '" + args.repr + "': unknown representation (spacefill, sas, sticks, ball-and-stick, gaussian)");
+      throw InputError("--repr '" + args.repr + "': unknown representation (spacefill, sas, sticks, ball-and-stick, gaussian, ses)");
     scene = scene_for_structure(args.input, t);
   }
   if (args.spp) {
@@ -228,7 +228,7 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT");
   cmd->add_option("--seed", args->seed, "Random seed (same seed, same image, any thread count)");
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
-  cmd->add_option("--repr", args->repr, "Representation for a structure file: spacefill, sas, sticks, ball-and-stick, gaussian");
+  cmd->add_option("--repr", args->repr, "Representation for a structure file: spacefill, sas, sticks, ball-and-stick, gaussian, ses");
   cmd->add_option("--ao", args->ao,
                   "Ambient occlusion: ray (ref: true Monte-Carlo), object|screen|darkening (rt approximations), none");
   cmd->add_option("--ao-distance", args->ao_distance, "Occlusion range in A, or inf (unbounded)");

@@ -146,6 +146,17 @@ SceneGeometry build_geometry(const Scene& scene, GeometryStats* stats) {
         g.gaussian_surfaces.push_back(std::move(surf));
         break;
       }
+      case ReprType::Ses: {
+        check_positive(rep.radius_scale, "radius_scale", r);
+        if (!(rep.probe_radius_A >= 0) || !std::isfinite(rep.probe_radius_A))
+          throw InputError("representation " + std::to_string(r) + ": probe_radius_A must be >= 0 and finite");
+        SesSurfacePrim surf;
+        surf.probe_A = rep.probe_radius_A;
+        for (size_t i = 0; i < s.atom_count(); ++i)
+          if (mask[i]) surf.atoms.push_back({s.position[i], rep.radius_scale * s.vdw_radius_A[i], colors[i], id0 + int32_t(i)});
+        if (!surf.atoms.empty()) g.ses_surfaces.push_back(std::move(surf));
+        break;
+      }
     }
   }
   return g;
@@ -185,6 +196,10 @@ Camera make_camera(const Scene& scene, const SceneGeometry& geometry) {
       if (included(a.atom_id))
         bounds.push_back({a.center, std::min(single_atom_isosurface_radius_A(a.alpha_A, surf.isovalue),
                                              surf.cutoff_sigmas * a.alpha_A)});
+  // An SES lies between the van der Waals spheres and the SAS spheres: frame the atoms.
+  for (const auto& surf : geometry.ses_surfaces)
+    for (const auto& a : surf.atoms)
+      if (included(a.atom_id)) bounds.push_back({a.center, a.radius_A});
   return frame_spheres(bounds, cs, w, h);
 }
 

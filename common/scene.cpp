@@ -15,6 +15,7 @@ constexpr ReprName REPR_NAMES[] = {
     {ReprType::Sticks, "sticks"},
     {ReprType::BallAndStick, "ball-and-stick"},
     {ReprType::Gaussian, "gaussian"},
+    {ReprType::Ses, "ses"},
 };
 
 struct SchemeName {

@@ -15,7 +15,7 @@
 
 namespace ocular {
 
-enum class ReprType { Spacefill, Sas, Sticks, BallAndStick, Gaussian };
+enum class ReprType { Spacefill, Sas, Sticks, BallAndStick, Gaussian, Ses };
 enum class ColorScheme { Element, Chain, ResidueIndex, BFactor, Uniform };
 enum class Projection { Perspective, Orthographic };
 enum class LightSpace { Camera, World };
@@ -28,7 +28,7 @@ const char* to_string(AoMethod m);
 bool parse_ao_method(const std::string& s, AoMethod* out);
 
 // Names used in JSON and on the command line ("spacefill", "sas", "sticks",
-// "ball-and-stick", "gaussian"; "element", "chain", "residue", "bfactor", "uniform").
+// "ball-and-stick", "gaussian", "ses"; "element", "chain", "residue", "bfactor", "uniform").
 const char* to_string(ReprType t);
 const char* to_string(ColorScheme c);
 bool parse_repr_type(const std::string& s, ReprType* out);
@@ -50,7 +50,7 @@ struct Representation {
   std::string selection = "all";   // selection.h language
   ColorSpec color;
   double radius_scale = 1.0;       // spacefill/SAS sphere = scale * vdW (+ probe)
-  double probe_radius_A = 1.4;     // SAS
+  double probe_radius_A = 1.4;     // SAS, SES
   double stick_radius_A = 0.2;     // sticks, ball-and-stick
   double ball_scale = 0.25;        // ball-and-stick: sphere = ball_scale * vdW
   // gaussian (common/gaussian_surface.h): alpha = radius_scale * vdW, surface D = isovalue

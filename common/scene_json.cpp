@@ -29,7 +29,7 @@ constexpr int MAX_IMAGE_SIZE = 16384;
 
 bool parallel(const Vec3d& a, const Vec3d& b) { return length(cross(normalize(a), normalize(b))) < 1e-6; }
 
-const std::vector<std::string> REPR_NAMES = {"spacefill", "sas", "sticks", "ball-and-stick", "gaussian"};
+const std::vector<std::string> REPR_NAMES = {"spacefill", "sas", "sticks", "ball-and-stick", "gaussian", "ses"};
 const std::vector<std::string> SCHEME_NAMES = {"element", "chain", "residue", "bfactor", "uniform"};
 const std::vector<std::string> AOV_NAMES = {"Z", "N", "AO", "albedo", "atom_id"};
 

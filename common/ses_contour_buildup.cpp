@@ -317,6 +317,7 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
   out.buried.assign(n, 0);
   out.convex_unit_area.assign(n, 0.0);
   out.convex_unit_moment.assign(n, Vec3d{0, 0, 0});
+  out.cutting_begin.assign(1, 0);
   if (n == 0) return out;
   std::vector<double> R(n);
   for (size_t i = 0; i < n; ++i) R[i] = radii[i] + p;
@@ -450,6 +451,12 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
       }
     }
   });
+  out.cutting_begin.assign(n + 1, 0);
+  for (size_t i = 0; i < n; ++i)
+    out.cutting_begin[i + 1] = out.cutting_begin[i] + uint32_t(out.buried[i] ? 0 : per_atom[i].cutting.size());
+  out.cutting.reserve(out.cutting_begin[n]);
+  for (size_t i = 0; i < n; ++i)
+    if (!out.buried[i]) out.cutting.insert(out.cutting.end(), per_atom[i].cutting.begin(), per_atom[i].cutting.end());
   for (size_t i = 0; i < n; ++i) {
     for (auto& s : per_atom[i].saddles) out.saddles.push_back(std::move(s));
     for (auto& c : per_atom[i].concave) out.concave.push_back(std::move(c));

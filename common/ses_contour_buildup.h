@@ -94,6 +94,10 @@ struct SesPatches {
   std::vector<uint8_t> buried;            // per atom: SAS sphere fully inside others (no convex patch)
   std::vector<double> convex_unit_area;   // per atom: exposed area of the unit SAS sphere
   std::vector<Vec3d> convex_unit_moment;  // per atom: integral of x dA over it
+  // Per non-buried atom i: the atoms whose SAS spheres cut its own (its caps), in CSR form:
+  // cutting[cutting_begin[i] .. cutting_begin[i + 1]), increasing.
+  std::vector<uint32_t> cutting_begin;    // n + 1 entries
+  std::vector<uint32_t> cutting;
   std::vector<SesSaddle> saddles;         // circles with exposed arcs, sorted by (i, j)
   std::vector<SesConcave> concave;        // sorted by their atom triple
   size_t spindle_saddles = 0;             // saddles with rho < p

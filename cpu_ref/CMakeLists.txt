@@ -10,9 +10,11 @@ add_library(ocular_cpu_ref STATIC
   hemisphere_sampling.cpp
   ray_cylinder.cpp
   ray_sphere.cpp
+  quartic_roots.cpp
   ray_triangle.cpp
   reference_renderer.cpp
   ses_level_set.cpp
+  ses_patch_geometry.cpp
   vdb_density.cpp
 )
 target_include_directories(ocular_cpu_ref PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include "cpu_ref/ray_cylinder.h"
 #include "cpu_ref/ray_sphere.h"
 #include "cpu_ref/ray_triangle.h"
+#include "cpu_ref/ses_patch_geometry.h"
 
 namespace ocular {
 
@@ -30,6 +31,8 @@ struct DoubleRayContext {
   // the final geomID is the Gaussian geometry: every later accepted hit is nearer).
   double gaussian_t = 0;
   unsigned gaussian_prim = RTC_INVALID_GEOMETRY_ID;
+  // The same for the SES patches: the exact hit of the last accepted patch.
+  SesPatchHit ses_hit;
 };
 
 // Outward-rounded float box of a double box.
@@ -127,6 +130,23 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geomet
     rtcSetGeometryOccludedFunction(g, gaussian_occluded_cb);
     rtcCommitGeometry(g);
     gaussian_geom_ = rtcAttachGeometry(scene_, g);
+    rtcReleaseGeometry(g);
+  }
+  for (const SesSurfacePrim& ss : geometry.ses_surfaces) {
+    auto sg = std::make_unique<SesPatchGeometry>(ss, shift_);
+    for (size_t k = 0; k < sg->primitive_count(); ++k) ses_prims_.push_back({uint32_t(ses_.size()), uint32_t(k)});
+    ses_.push_back(std::move(sg));
+  }
+  if (!ses_prims_.empty()) {
+    if (ses_prims_.size() > size_t(UINT32_MAX)) throw InputError("solvent excluded surface: too many patches");
+    RTCGeometry g = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, unsigned(ses_prims_.size()));
+    rtcSetGeometryUserData(g, this);
+    rtcSetGeometryBoundsFunction(g, ses_bounds_cb, this);
+    rtcSetGeometryIntersectFunction(g, ses_intersect_cb);
+    rtcSetGeometryOccludedFunction(g, ses_occluded_cb);
+    rtcCommitGeometry(g);
+    ses_geom_ = rtcAttachGeometry(scene_, g);
     rtcReleaseGeometry(g);
   }
   for (const TriangleMesh& tm : geometry.meshes) {
@@ -247,6 +267,47 @@ void EmbreeScene::gaussian_occluded_cb(const RTCOccludedFunctionNArguments* args
     r->tfar = -std::numeric_limits<float>::infinity();
 }
 
+void EmbreeScene::ses_bounds_cb(const RTCBoundsFunctionArguments* args) {
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  const SesPrim& sp = self->ses_prims_[args->primID];
+  Bounds3d b = self->ses_[sp.surface]->local_bounds(sp.prim);
+  const double pad = 1e-6 * (1.0 + std::max({std::fabs(b.lo.x), std::fabs(b.lo.y), std::fabs(b.lo.z),
+                                             std::fabs(b.hi.x), std::fabs(b.hi.y), std::fabs(b.hi.z)}));
+  b.lo -= Vec3d{pad, pad, pad};
+  b.hi += Vec3d{pad, pad, pad};
+  set_float_bounds(args->bounds_o, b);
+}
+
+void EmbreeScene::ses_intersect_cb(const RTCIntersectFunctionNArguments* args) {
+  if (!args->valid[0]) return;
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  auto* ctx = reinterpret_cast<DoubleRayContext*>(args->context);
+  RTCRayHit* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);  // N == 1: rtcIntersect1 only
+  const SesPrim& sp = self->ses_prims_[args->primID];
+  double tmax = double(rh->ray.tfar);
+  if (rh->hit.geomID == args->geomID) tmax = std::min(tmax, ctx->ses_hit.t);  // the exact current winner
+  SesPatchHit h;
+  if (!self->ses_[sp.surface]->intersect(sp.prim, ctx->org, ctx->dir, double(rh->ray.tnear), tmax, &h)) return;
+  ctx->ses_hit = h;
+  rh->ray.tfar = float(h.t);
+  rh->hit.Ng_x = float(h.normal.x); rh->hit.Ng_y = float(h.normal.y); rh->hit.Ng_z = float(h.normal.z);
+  rh->hit.u = 0; rh->hit.v = 0;
+  rh->hit.primID = args->primID;
+  rh->hit.geomID = args->geomID;
+  rh->hit.instID[0] = args->context->instID[0];
+}
+
+void EmbreeScene::ses_occluded_cb(const RTCOccludedFunctionNArguments* args) {
+  if (!args->valid[0]) return;
+  const auto* self = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+  const auto* ctx = reinterpret_cast<const DoubleRayContext*>(args->context);
+  RTCRay* r = reinterpret_cast<RTCRay*>(args->ray);
+  const SesPrim& sp = self->ses_prims_[args->primID];
+  SesPatchHit h;
+  if (self->ses_[sp.surface]->intersect(sp.prim, ctx->org, ctx->dir, double(r->tnear), double(r->tfar), &h))
+    r->tfar = -std::numeric_limits<float>::infinity();
+}
+
 bool EmbreeScene::intersect(const Ray& ray, double tmin, double tmax, SurfaceHit* hit) const {
   DoubleRayContext ctx;
   rtcInitIntersectContext(&ctx.base);
@@ -278,6 +339,11 @@ bool EmbreeScene::intersect(const Ray& ray, double tmin, double tmax, SurfaceHit
     n = smp.outward_normal(-ray.dir);
     hit->albedo = smp.color;
     hit->atom_id = smp.atom_id;
+  } else if (rh.hit.geomID == ses_geom_) {
+    t = ctx.ses_hit.t;
+    n = ctx.ses_hit.normal;
+    hit->albedo = ctx.ses_hit.color;
+    hit->atom_id = ctx.ses_hit.atom_id;
   } else if (rh.hit.geomID != cylinder_geom_) {
     const LocalMesh* m = nullptr;
     for (const LocalMesh& lm : meshes_)

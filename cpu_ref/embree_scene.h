@@ -6,7 +6,8 @@
 // first crossing); their hits carry the analytic normal, the density-weighted color and
 // the dominant atom. Triangle meshes (SceneGeometry::meshes) are Embree triangles; their
 // hits are recomputed in double precision, with the vertex normals, colors interpolated
-// and the atom of the nearest vertex. Every reported hit is recomputed in double precision on the winning primitive, so t,
+// and the atom of the nearest vertex. Solvent excluded surfaces are user geometry with one
+// primitive per patch (cpu_ref/ses_patch_geometry.h: exact double-precision patch tests). Every reported hit is recomputed in double precision on the winning primitive, so t,
 // the position and the normal are exact (to double rounding), not Embree's float.
 // Geometry is stored relative to the center of its bounds (camera-relative numerics):
 // a molecule 1e5 A from the origin renders like one at the origin.
@@ -23,6 +24,7 @@
 namespace ocular {
 
 class GaussianImplicit;
+class SesPatchGeometry;
 
 // RAII Embree device; Embree errors become DeviceError.
 class EmbreeDevice {
@@ -67,7 +69,7 @@ class EmbreeScene {
   size_t primitive_count() const {
     size_t n = spheres_.size() + cylinders_.size() + gaussians_.size();
     for (const LocalMesh& m : meshes_) n += m.indices.size() / 3;
-    return n;
+    return n + ses_prims_.size();
   }
 
  private:
@@ -89,10 +91,13 @@ class EmbreeScene {
   static void gaussian_bounds_cb(const struct RTCBoundsFunctionArguments* args);
   static void gaussian_intersect_cb(const struct RTCIntersectFunctionNArguments* args);
   static void gaussian_occluded_cb(const struct RTCOccludedFunctionNArguments* args);
+  static void ses_bounds_cb(const struct RTCBoundsFunctionArguments* args);
+  static void ses_intersect_cb(const struct RTCIntersectFunctionNArguments* args);
+  static void ses_occluded_cb(const struct RTCOccludedFunctionNArguments* args);
 
   RTCScene scene_ = nullptr;
   unsigned sphere_geom_ = RTC_INVALID_GEOMETRY_ID, cylinder_geom_ = RTC_INVALID_GEOMETRY_ID,
-           gaussian_geom_ = RTC_INVALID_GEOMETRY_ID;
+           gaussian_geom_ = RTC_INVALID_GEOMETRY_ID, ses_geom_ = RTC_INVALID_GEOMETRY_ID;
   Vec3d shift_;
   double extent_ = 1;
   std::vector<LocalSphere> spheres_;
@@ -101,6 +106,9 @@ class EmbreeScene {
   std::vector<int32_t> sphere_id_, cylinder_id_;
   std::vector<std::unique_ptr<GaussianImplicit>> gaussians_;  // non-empty surfaces, local frame
   std::vector<LocalMesh> meshes_;
+  std::vector<std::unique_ptr<SesPatchGeometry>> ses_;  // one per surface, local frame
+  struct SesPrim { uint32_t surface, prim; };
+  std::vector<SesPrim> ses_prims_;
   double build_seconds_ = 0;
 };
 

@@ -58,6 +58,8 @@ Frame RtBackend::render(const SceneGeometry& geometry, const Camera& camera, con
     throw InputError("the real-time backend has no ray-traced AO: use --ao object|screen|darkening|none");
   if (!geometry.meshes.empty())
     throw InputError("the real-time backend draws the meshes of Gaussian surfaces it builds, not explicit meshes");
+  if (!geometry.ses_surfaces.empty())
+    throw InputError("the real-time backend does not draw the solvent excluded surface yet: use --backend ref");
   const auto t0 = std::chrono::steady_clock::now();
   Impl& I = *impl_;
   // Gaussian surfaces: OpenCL density map + marching cubes, one mesh per surface (the

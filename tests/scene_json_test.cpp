@@ -303,11 +303,11 @@ TEST(SceneJson, OutOfRangeValues) {
 TEST(SceneJson, UnknownNamesListTheValidOnes) {
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "spacefil"}])")),
             "scene.json: $.representations[0].type: unknown representation type \"spacefil\" (did you mean "
-            "\"spacefill\"?); valid: \"spacefill\", \"sas\", \"sticks\", \"ball-and-stick\", \"gaussian\"");
+            "\"spacefill\"?); valid: \"spacefill\", \"sas\", \"sticks\", \"ball-and-stick\", \"gaussian\", \"ses\"");
   EXPECT_EQ(
       error_of(with(R"(, "representations": [{"type": "cartoon"}])")),
       "scene.json: $.representations[0].type: unknown representation type \"cartoon\"; valid: \"spacefill\", "
-      "\"sas\", \"sticks\", \"ball-and-stick\", \"gaussian\"");
+      "\"sas\", \"sticks\", \"ball-and-stick\", \"gaussian\", \"ses\"");
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "sas", "color": "chian"}])")),
             "scene.json: $.representations[0].color: unknown color scheme \"chian\" (did you mean "
             "\"chain\"?); valid: "
