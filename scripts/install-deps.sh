@@ -12,7 +12,7 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libegl-dev libopengl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
-  tachyon freesasa
+  tachyon freesasa pymol
 )
 missing=()
 for p in "${PKGS[@]}"; do

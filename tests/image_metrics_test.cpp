@@ -3,6 +3,8 @@
 // Benjamini–Hochberg) on fixed-seed AO noise.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <functional>
 #include <random>
@@ -403,6 +405,31 @@ TEST(ImageMetrics, MismatchedFramesThrow) {
   EXPECT_THROW(compare_frames(a, a, bad), ocular::InputError);
 }
 
+// Holes inside the reference's silhouette, isolated depth outliers and NaN pixels are
+// counted; a shifted silhouette and a displaced region are not.
+TEST(ImageMetrics, ArtifactCounts) {
+  const Frame ref = make_frame(40, 40, [](int i, int j) { return in_square(i, j, 5, 5, 30); });
+  Frame test = ref;
+  ImageMetrics m = compare_frames(ref, test);
+  EXPECT_EQ(*m.holes_px, 0);
+  EXPECT_EQ(*m.speckles_px, 0);
+  EXPECT_EQ(*m.nonfinite_px, 0);
+  auto px = [](int i, int j) { return size_t(j) * 40 + size_t(i); };
+  for (size_t p : {px(12, 12), px(20, 25), px(21, 25)}) test.atom_id[p] = -1, test.rgba[4 * p + 3] = 0;  // 3 hole pixels
+  test.z[px(30, 10)] += 5.0f;                                                          // an isolated speckle
+  for (int j = 14; j < 18; ++j)
+    for (int i = 26; i < 30; ++i) test.z[px(i, j)] += 3.0f;                            // a displaced 4x4 block
+  test.normal[3 * px(8, 30)] = std::numeric_limits<float>::quiet_NaN();
+  test.z[px(9, 30)] = std::numeric_limits<float>::infinity();
+  m = compare_frames(ref, test);
+  EXPECT_EQ(*m.holes_px, 3);
+  EXPECT_EQ(*m.speckles_px, 2);  // the speckle and the infinite depth (the NaN normal has a finite depth)
+  EXPECT_EQ(*m.nonfinite_px, 2);
+  // The reference's silhouette moved by one pixel: no holes.
+  const Frame shifted = make_frame(40, 40, [](int i, int j) { return in_square(i, j, 6, 5, 30); });
+  EXPECT_EQ(*compare_frames(ref, shifted).holes_px, 0);
+}
+
 TEST(MetricsJson, ExactKeysAndNulls) {
   Frame full = full_frame(16, 16);
   Frame bare = full;
@@ -416,7 +443,7 @@ TEST(MetricsJson, ExactKeysAndNulls) {
       "coverage_iou", "only_in_ref_px", "only_in_test_px", "depth_mae_A", "depth_max_A",
       "depth_p50_A", "depth_p95_A", "depth_p99_A", "normal_mean_deg", "normal_p99_deg",
       "ao_mae", "ao_rmse", "ao_bias", "ao_pearson", "ao_z_reject_fraction", "psnr_db",
-      "ssim", "flip_mean", "shared_px", "compared_px"};
+      "ssim", "holes_px", "speckles_px", "nonfinite_px", "flip_mean", "shared_px", "compared_px"};
   std::set<std::string> keys;
   for (auto it = j.begin(); it != j.end(); ++it) keys.insert(it.key());
   EXPECT_EQ(keys, expected);

@@ -87,6 +87,78 @@ TEST(ReferenceSes, ConcavePatchOfThreeSymmetricAtoms) {
   EXPECT_NEAR(hit.t, 50 - (h - p), 1e-9);
 }
 
+// Random rays at the atoms; for every SES hit: finite, inside the SAS spheres' hull of the
+// ray and outside the van der Waals spheres' (ordering), and touched by an accessible probe.
+struct HitCheck {
+  int hits = 0, bad = 0, out_of_order = 0;
+  double worst = 0;
+};
+HitCheck check_hits(const std::vector<Vec3d>& c, const std::vector<double>& r, double p, int rays, uint32_t seed) {
+  EmbreeDevice dev;
+  EmbreeScene ses(dev, ses_of(c, r, p));
+  SceneGeometry vdw, sas;
+  Vec3d mean{0, 0, 0};
+  for (size_t i = 0; i < c.size(); ++i) {
+    vdw.spheres.push_back({c[i], r[i], Rgb(), int32_t(i)});
+    sas.spheres.push_back({c[i], r[i] + p, Rgb(), int32_t(i)});
+    mean += c[i] / double(c.size());
+  }
+  double spread = 0;
+  for (const Vec3d& x : c) spread = std::max(spread, length(x - mean));
+  EmbreeScene sv(dev, vdw), sa(dev, sas);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  HitCheck out;
+  for (int k = 0; k < rays; ++k) {
+    Vec3d dir = normalize(Vec3d{g(rng), g(rng), g(rng)});
+    Vec3d aim = mean + Vec3d{g(rng), g(rng), g(rng)} * (0.5 * spread + 1.0);
+    Ray ray{aim - dir * (4 * spread + 40 + 4 * p), dir};
+    SurfaceHit h, hv, ha;
+    const bool any = ses.intersect(ray, 0, HUGE_VAL, &h);
+    const bool any_v = sv.intersect(ray, 0, HUGE_VAL, &hv);
+    const bool any_a = sa.intersect(ray, 0, HUGE_VAL, &ha);
+    if (any && !(std::isfinite(h.t) && is_finite(h.normal))) { ++out.bad; continue; }
+    if (any_v && !(any && h.t <= hv.t + 1e-7)) ++out.out_of_order;
+    if (any && !(any_a && h.t >= ha.t - 1e-7)) ++out.out_of_order;
+    if (!any) continue;
+    ++out.hits;
+    // The normal faces the viewer, which for a first hit from outside is outward.
+    const Vec3d y = h.position + h.normal * p;
+    double m = HUGE_VAL;
+    for (size_t i = 0; i < c.size(); ++i) m = std::min(m, length(y - c[i]) - (r[i] + p));
+    out.worst = std::max(out.worst, std::fabs(m));
+    if (std::fabs(m) > 1e-7) ++out.bad;
+  }
+  return out;
+}
+
+// Degenerate arrangements: coincident atoms, SAS spheres nearly tangent (a vanishing
+// saddle), a collinear chain, four cocircular atoms (one probe touching all four), and an
+// atom buried inside another.
+TEST(ReferenceSes, DegenerateArrangements) {
+  struct Case {
+    const char* name;
+    std::vector<Vec3d> c;
+    std::vector<double> r;
+    double p;
+  };
+  const double t = 2 * (1.7 + 1.4) - 1e-9;  // SAS spheres 1e-9 A from tangent
+  const double sq = 1.6;                    // square of side 2*sq: cocircular
+  std::vector<Case> cases = {
+      {"coincident", {{0, 0, 0}, {0, 0, 0}, {2.5, 0, 0}}, {1.7, 1.7, 1.5}, 1.4},
+      {"nearly tangent", {{0, 0, 0}, {t, 0, 0}}, {1.7, 1.7}, 1.4},
+      {"collinear", {{0, 0, 0}, {2.8, 0, 0}, {5.6, 0, 0}, {8.4, 0, 0}}, {1.7, 1.7, 1.7, 1.7}, 1.4},
+      {"cocircular", {{sq, sq, 0}, {-sq, sq, 0}, {-sq, -sq, 0}, {sq, -sq, 0}}, {1.7, 1.7, 1.7, 1.7}, 1.4},
+      {"buried", {{0, 0, 0}, {0.3, 0, 0}, {3, 0, 0}}, {2.0, 1.0, 1.7}, 1.4},
+  };
+  for (const Case& cs : cases) {
+    const HitCheck h = check_hits(cs.c, cs.r, cs.p, 2000, 5);
+    EXPECT_GT(h.hits, 100) << cs.name;
+    EXPECT_EQ(h.bad, 0) << cs.name << ": worst " << h.worst;
+    EXPECT_EQ(h.out_of_order, 0) << cs.name;
+  }
+}
+
 struct CrambinCase {
   double probe;
   Vec3d offset;
@@ -102,50 +174,14 @@ TEST_P(ReferenceSesCrambin, EveryHitIsTouchedByAnAccessibleProbe) {
   Structure s = load_structure(test::scenes_dir() + "/structures/1crn.pdb");
   std::vector<Vec3d> c;
   std::vector<double> r;
-  Vec3d mean{0, 0, 0};
   for (size_t i = 0; i < s.atom_count(); ++i) {
     c.push_back(s.position[i] + cs.offset);
     r.push_back(s.vdw_radius_A[i]);
-    mean += c.back() / double(s.atom_count());
   }
-  EmbreeDevice dev;
-  EmbreeScene ses(dev, ses_of(c, r, cs.probe));
-  SceneGeometry vdw, sas;
-  for (size_t i = 0; i < c.size(); ++i) {
-    vdw.spheres.push_back({c[i], r[i], Rgb(), int32_t(i)});
-    sas.spheres.push_back({c[i], r[i] + cs.probe, Rgb(), int32_t(i)});
-  }
-  EmbreeScene sv(dev, vdw), sa(dev, sas);
-  std::mt19937 rng(7);
-  std::normal_distribution<double> g;
-  int hits = 0, bad = 0, outside_order = 0;
-  double worst = 0;
-  const double p = cs.probe;
-  for (int k = 0; k < 3000; ++k) {
-    Vec3d dir = normalize(Vec3d{g(rng), g(rng), g(rng)});
-    Vec3d aim = mean + Vec3d{g(rng), g(rng), g(rng)} * 8.0;
-    Ray ray{aim - dir * 80.0, dir};
-    SurfaceHit h, hv, ha;
-    const bool any = ses.intersect(ray, 0, HUGE_VAL, &h);
-    const bool any_v = sv.intersect(ray, 0, HUGE_VAL, &hv);
-    const bool any_a = sa.intersect(ray, 0, HUGE_VAL, &ha);
-    ASSERT_TRUE(std::isfinite(h.t) && is_finite(h.normal));
-    // SAS spheres enclose the SES, which encloses the van der Waals spheres.
-    if (any_v && !(any && h.t <= hv.t + 1e-7)) ++outside_order;
-    if (any && !(any_a && h.t >= ha.t - 1e-7)) ++outside_order;
-    if (!any) continue;
-    ++hits;
-    Vec3d n = h.normal;
-    // The stored normal faces the viewer; outward from the molecule is toward the ray origin too.
-    Vec3d y = h.position + n * p;
-    double m = HUGE_VAL;
-    for (size_t i = 0; i < c.size(); ++i) m = std::min(m, length(y - c[i]) - (r[i] + p));
-    worst = std::max(worst, std::fabs(m));
-    if (std::fabs(m) > 1e-7) ++bad;
-  }
-  EXPECT_GT(hits, 1000);
-  EXPECT_EQ(bad, 0) << "worst |distance of the probe to the SAS| " << worst;
-  EXPECT_EQ(outside_order, 0);
+  const HitCheck h = check_hits(c, r, cs.probe, 3000, 7);
+  EXPECT_GT(h.hits, 1000);
+  EXPECT_EQ(h.bad, 0) << "worst |distance of the probe to the SAS| " << h.worst;
+  EXPECT_EQ(h.out_of_order, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(ProbesAndOffsets, ReferenceSesCrambin,

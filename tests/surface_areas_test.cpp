@@ -12,6 +12,7 @@
 #include "common/representation.h"
 #include "common/structure_io.h"
 #include "tests/test_paths.h"
+#include "validate/pymol_peer.h"
 
 namespace ocular::validate {
 namespace {
@@ -72,6 +73,38 @@ TEST(SurfaceAreas, FreeSasaPeerOnTheSameAtoms) {
   const nlohmann::json b = surface_areas(v, o);
   ASSERT_FALSE(b[0]["peer"].is_null()) << b[0].value("peer_note", "");
   EXPECT_LT(std::abs(b[0]["peer"]["rel_diff"].get<double>()), 1e-4);
+}
+
+// An ses representation: the exact area of two atoms in closed form (two spherical caps
+// plus the saddle by Pappus), the level-set estimates approaching it as the voxel halves,
+// and the PyMOL peer when installed.
+TEST(SurfaceAreas, SesExactLevelSetAndPeer) {
+  AreaOptions o;
+  o.peer = true;
+  const nlohmann::json a = surface_areas(two_carbons(ReprType::Ses), o);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0]["surface"], "ses");
+  EXPECT_EQ(a[0]["atoms"], 2);
+  // Closed form: atoms r at distance d, probe p; R = r + p, a = d / (2 R) (the cap's cosine on
+  // each SAS sphere); convex: 2 * 2 pi r^2 (1 + a); saddle over theta in [-t0, t0], t0 =
+  // asin(a), rho = R sqrt(1 - a^2): 2 pi p [rho 2 t0 - p 2 sin t0].
+  const double r = double(1.70f), p = 1.4, d = 2.0, R = r + p, ca = d / (2 * R);
+  const double rho = R * std::sqrt(1 - ca * ca), t0 = std::asin(ca);
+  const double exact = 2 * 2 * PI * r * r * (1 + ca) + 2 * PI * p * (rho * 2 * t0 - p * 2 * std::sin(t0));
+  EXPECT_NEAR(a[0]["exact_A2"].get<double>(), exact, 1e-9 * exact);
+  EXPECT_GT(a[0]["volume_A3"].get<double>(), 0);
+  ASSERT_EQ(a[0]["level_set"].size(), 2u);
+  const double e1 = std::abs(a[0]["level_set"][0]["rel_diff"].get<double>());
+  const double e2 = std::abs(a[0]["level_set"][1]["rel_diff"].get<double>());
+  EXPECT_LT(e2, e1);
+  EXPECT_LT(e2, 0.02);
+  if (pymol_python().empty()) {
+    EXPECT_TRUE(a[0]["peer"].is_null());
+  } else {
+    ASSERT_FALSE(a[0]["peer"].is_null()) << a[0].value("peer_note", "");
+    EXPECT_EQ(a[0]["peer"]["name"], "pymol");
+    EXPECT_LT(std::abs(a[0]["peer"]["rel_diff"].get<double>()), 0.1);
+  }
 }
 
 }  // namespace

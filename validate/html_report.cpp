@@ -166,6 +166,27 @@ std::string area_table(const Json& areas) {
       s << "</td></tr>";
       continue;
     }
+    if (a["surface"] == "ses") {
+      s << "<tr><td>" << a["representation"] << " (ses)</td><td>ses (exact; volume "
+        << value_text(a.value("volume_A3", Json())) << " Å³)</td><td>" << a["atoms"] << "</td><td>"
+        << value_text(a.value("probe_A", Json())) << "</td><td>" << value_text(a.value("exact_A2", Json()))
+        << "</td><td>level set: ";
+      for (const Json& l : a.value("level_set", Json::array()))
+        s << fmt(l["area_A2"].get<double>(), "%.2f") << " Å² at " << value_text(l["voxel_A"]) << " Å; ";
+      if (a.contains("level_set_extrapolated_A2")) s << "extrapolated " << value_text(a["level_set_extrapolated_A2"]);
+      s << "</td>";
+      const Json& p = a.value("peer", Json());
+      if (p.is_null()) {
+        s << "<td colspan=\"3\">" << html_escape(a.value("peer_note", "")) << "</td><td>" << value_text(a.value("exact_time_s", Json()))
+          << "</td><td></td>";
+      } else {
+        s << "<td>pymol " << html_escape(p.value("version", "")) << " " << html_escape(p["method"].get<std::string>())
+          << "</td><td>" << fmt(p["area_A2"].get<double>(), "%.4f") << "</td><td>" << fmt(p.value("rel_diff", 0.0), "%+.2e")
+          << "</td><td>" << value_text(a.value("exact_time_s", Json())) << "</td><td>" << value_text(p["time_s"]) << "</td>";
+      }
+      s << "</tr>";
+      continue;
+    }
     s << "<tr><td>" << a["representation"] << " (" << html_escape(a["type"].get<std::string>()) << ")</td><td>"
       << html_escape(a["surface"].get<std::string>()) << "</td><td>" << a["atoms"] << "</td><td>"
       << value_text(a["probe_A"]) << "</td><td>" << fmt(a["exact_A2"].get<double>(), "%.4f") << "</td><td>"

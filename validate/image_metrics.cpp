@@ -165,6 +165,57 @@ size_t benjamini_hochberg_rejections(std::vector<double> p, double alpha) {
 
 }  // namespace
 
+namespace {
+
+void artifact_counts(const Frame& ref, const Frame& test, const std::vector<uint8_t>& ca, const std::vector<uint8_t>& cb,
+                     const DifferenceMaps& maps, const CompareOptions& opt, ImageMetrics* m) {
+  if (!(opt.speckle_depth_A > 0)) throw InputError("compare: speckle_depth_A must be > 0");
+  const int w = ref.width, h = ref.height, r = opt.silhouette_band_px + 1;
+  // Reference interior: the whole (2r+1)^2 square covered (summed-area table of coverage).
+  std::vector<int64_t> sat(size_t(w + 1) * size_t(h + 1), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      sat[size_t(y + 1) * size_t(w + 1) + size_t(x + 1)] = ca[size_t(y) * size_t(w) + size_t(x)] +
+                                                           sat[size_t(y) * size_t(w + 1) + size_t(x + 1)] +
+                                                           sat[size_t(y + 1) * size_t(w + 1) + size_t(x)] -
+                                                           sat[size_t(y) * size_t(w + 1) + size_t(x)];
+  size_t holes = 0, speckles = 0, nonfinite = 0;
+  const bool depth = !maps.depth_abs_A.empty();
+  auto outlier = [&](size_t p) {
+    return maps.compared[p] && depth && !(maps.depth_abs_A[p] <= float(opt.speckle_depth_A));
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t p = size_t(y) * size_t(w) + size_t(x);
+      if (cb[p]) {
+        bool bad = !test.z.empty() && !std::isfinite(test.z[p]);
+        if (!test.normal.empty())
+          for (int c = 0; c < 3; ++c) bad = bad || !std::isfinite(test.normal[3 * p + size_t(c)]);
+        nonfinite += bad;
+      }
+      if (!cb[p] && ca[p] && x - r >= 0 && y - r >= 0 && x + r < w && y + r < h) {
+        const int64_t s = sat[size_t(y + r + 1) * size_t(w + 1) + size_t(x + r + 1)] -
+                          sat[size_t(y - r) * size_t(w + 1) + size_t(x + r + 1)] -
+                          sat[size_t(y + r + 1) * size_t(w + 1) + size_t(x - r)] + sat[size_t(y - r) * size_t(w + 1) + size_t(x - r)];
+        holes += s == int64_t(2 * r + 1) * (2 * r + 1);
+      }
+      if (outlier(p)) {
+        bool isolated = true;
+        for (int dy = -1; dy <= 1 && isolated; ++dy)
+          for (int dx = -1; dx <= 1 && isolated; ++dx) {
+            const int xx = x + dx, yy = y + dy;
+            if ((dx || dy) && xx >= 0 && yy >= 0 && xx < w && yy < h) isolated = !outlier(size_t(yy) * size_t(w) + size_t(xx));
+          }
+        speckles += isolated;
+      }
+    }
+  m->holes_px = double(holes);
+  m->speckles_px = double(speckles);
+  m->nonfinite_px = double(nonfinite);
+}
+
+}  // namespace
+
 std::vector<uint8_t> coverage(const Frame& f) {
   const size_t n = f.pixel_count();
   std::vector<uint8_t> cov(n, 0);
@@ -315,6 +366,7 @@ ImageMetrics compare_frames(const Frame& ref, const Frame& test, const CompareOp
     m.ao_z_reject_fraction = double(benjamini_hochberg_rejections(pvalues, opt.z_alpha)) / cnt;
   }
 
+  artifact_counts(ref, test, ca, cb, maps, opt, &m);
   m.psnr_db = psnr(ref, test);
   m.ssim = ssim(ref, test);
   return m;

@@ -39,6 +39,13 @@
 //    (normalized to sum 1), K1 = 0.01, K2 = 0.03, L = 1; the mean over the window
 //    positions lying wholly inside the image. Absent when the image is smaller than
 //    11×11.
+//  - Artifact counts (the speckles and holes of single-precision surface ray casting):
+//    holes_px = pixels the test leaves uncovered although the reference covers the whole
+//    (2·band_px+3)² square around them (inside the reference's silhouette, away from its
+//    edge: not a silhouette shift); speckles_px = compared pixels whose depth differs from
+//    the reference's by more than speckle_depth_A while none of their compared 8
+//    neighbours does (isolated outliers, not a displaced region); nonfinite_px = pixels
+//    the test covers whose depth or normal is NaN or infinite. Always present.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -52,6 +59,7 @@ namespace ocular::validate {
 struct CompareOptions {
   int silhouette_band_px = 1;  // ≥ 0
   double z_alpha = 0.01;       // Benjamini–Hochberg level, in (0, 1)
+  double speckle_depth_A = 1.0;  // > 0: a compared pixel this far off in depth is an outlier (speckles_px)
 };
 
 struct ImageMetrics {  // std::optional: absent when a channel needed is missing in either frame
@@ -59,7 +67,8 @@ struct ImageMetrics {  // std::optional: absent when a channel needed is missing
       depth_mae_A, depth_max_A, depth_p50_A, depth_p95_A, depth_p99_A,
       normal_mean_deg, normal_p99_deg,
       ao_mae, ao_rmse, ao_bias, ao_pearson, ao_z_reject_fraction,
-      psnr_db, ssim;
+      psnr_db, ssim,
+      holes_px, speckles_px, nonfinite_px;
   size_t shared_px = 0, compared_px = 0;  // covered in both / also outside the silhouette band
 };
 

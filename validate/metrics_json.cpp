@@ -30,6 +30,9 @@ nlohmann::json metrics_to_json(const ImageMetrics& m, std::optional<double> flip
   j["ao_z_reject_fraction"] = value_or_null(m.ao_z_reject_fraction);
   j["psnr_db"] = value_or_null(m.psnr_db);
   j["ssim"] = value_or_null(m.ssim);
+  j["holes_px"] = value_or_null(m.holes_px);
+  j["speckles_px"] = value_or_null(m.speckles_px);
+  j["nonfinite_px"] = value_or_null(m.nonfinite_px);
   j["flip_mean"] = value_or_null(flip_mean);
   j["shared_px"] = m.shared_px;
   j["compared_px"] = m.compared_px;

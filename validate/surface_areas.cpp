@@ -19,6 +19,9 @@
 #include "common/error.h"
 #include "common/selection.h"
 #include "common/sphere_union_area.h"
+#include "common/ses_area.h"
+#include "cpu_ref/ses_level_set.h"
+#include "validate/pymol_peer.h"
 
 namespace ocular::validate {
 
@@ -121,6 +124,65 @@ Json gaussian_areas(const Scene& scene, size_t k) {
   return e;
 }
 
+// The SES: the exact area and volume (Contour-Buildup), the OpenVDB level-set estimate at
+// two voxel sizes with its first-order Richardson extrapolation, and PyMOL's SES mesh.
+Json ses_areas(const Scene& scene, size_t k, const std::vector<std::string>& elements_all, const AreaOptions& opt) {
+  Scene one = scene;
+  one.representations = {scene.representations[k]};
+  const SceneGeometry g = build_geometry(one);
+  Json e = {{"representation", k}, {"type", "ses"}, {"surface", "ses"}};
+  if (g.ses_surfaces.empty()) {
+    e["atoms"] = 0;
+    e["note"] = "empty surface";
+    return e;
+  }
+  const SesSurfacePrim& surf = g.ses_surfaces[0];
+  std::vector<Vec3d> c;
+  std::vector<double> r;
+  std::vector<std::string> el;
+  for (const SesAtom& a : surf.atoms) {
+    c.push_back(a.center);
+    r.push_back(a.radius_A);
+    el.push_back(size_t(a.atom_id) < elements_all.size() ? elements_all[size_t(a.atom_id)] : "C");
+  }
+  e["atoms"] = c.size();
+  e["probe_A"] = surf.probe_A;
+  const auto t0 = Clock::now();
+  const SesArea exact = ses_area(c, r, surf.probe_A);
+  e["exact_time_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
+  e["exact_A2"] = exact.total_A2;
+  e["volume_A3"] = exact.volume_A3;
+  Json ls = Json::array();
+  double prev = 0;
+  for (double voxel : opt.level_set_voxels_A) {
+    SesLevelSetOptions lo;
+    lo.mesh = false;
+    const SesLevelSet s = ses_level_set(c, r, surf.probe_A, voxel, 3, lo);
+    Json x = {{"voxel_A", voxel}, {"area_A2", s.area_A2}, {"volume_A3", s.volume_A3}, {"time_s", s.seconds}};
+    if (exact.total_A2 > 0) x["rel_diff"] = (s.area_A2 - exact.total_A2) / exact.total_A2;
+    ls.push_back(x);
+    if (ls.size() == 2) e["level_set_extrapolated_A2"] = 2 * s.area_A2 - prev;  // first order, voxel halved
+    prev = s.area_A2;
+  }
+  e["level_set"] = ls;
+  Json peer = nullptr;
+  std::string note = "not asked for";
+  if (opt.peer) {
+    const PymolSesResult pm = pymol_ses_area(c, r, el, surf.probe_A, 0);
+    if (pm.ok) {
+      peer = {{"name", "pymol"}, {"method", "SES mesh (surface_solvent 0, surface_quality 0)"},
+              {"version", pm.version}, {"area_A2", pm.mesh_area_A2}, {"triangles", pm.mesh_triangles},
+              {"time_s", pm.mesh_time_s}, {"dots_vdw_area_A2", pm.dots_area_A2}};
+      if (exact.total_A2 > 0) peer["rel_diff"] = (pm.mesh_area_A2 - exact.total_A2) / exact.total_A2;
+    } else {
+      note = pm.note;
+    }
+  }
+  e["peer"] = peer;
+  if (peer.is_null()) e["peer_note"] = note;
+  return e;
+}
+
 }  // namespace
 
 Json surface_areas(const Scene& scene, const AreaOptions& opt) {
@@ -129,6 +191,14 @@ Json surface_areas(const Scene& scene, const AreaOptions& opt) {
     const Representation& rep = scene.representations[k];
     if (rep.type == ReprType::Gaussian) {
       out.push_back(gaussian_areas(scene, k));
+      continue;
+    }
+    if (rep.type == ReprType::Ses) {
+      std::vector<std::string> elements;  // by global atom id
+      for (const StructureSource& src : scene.structures)
+        if (src.data)
+          for (size_t i = 0; i < src.data->atom_count(); ++i) elements.push_back(element_info(src.data->element[i]).symbol);
+      out.push_back(ses_areas(scene, k, elements, opt));
       continue;
     }
     if (rep.type != ReprType::Spacefill && rep.type != ReprType::Sas) continue;

@@ -5,7 +5,10 @@
 // Lee–Richards) as an external peer, with the relative difference. A gaussian
 // representation has no exact area: its entry gives the mesh areas of the reference's
 // OpenVDB mesher and of the real-time marching cubes on the same grid, and their relative
-// difference. Sticks and ball-and-stick define no surface and are left out.
+// difference. An ses representation gets its exact area and volume (Contour-Buildup,
+// common/ses_area.h), the OpenVDB level-set estimate (cpu_ref/ses_level_set.h) at two voxel
+// sizes with the first-order extrapolation, and PyMOL's SES mesh area as the peer
+// (validate/pymol_peer.h). Sticks and ball-and-stick define no surface and are left out.
 //
 // FreeSASA reads the radii from the occupancy column of a PDB file written for it
 // (--radius-from-occupancy), which holds two decimals: the peer is compared with the
@@ -14,6 +17,7 @@
 // of exactly 0: for the van der Waals surface it runs with 1e-6 A (its "probe_A").
 #pragma once
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -24,6 +28,9 @@ namespace ocular::validate {
 struct AreaOptions {
   bool peer = true;          // run FreeSASA when it is installed
   int peer_slices = 100;     // Lee–Richards slices per atom (FreeSASA --resolution)
+  // ses: the OpenVDB level-set estimate at these voxel sizes (A; the second half the first
+  // for the extrapolation); empty: none.
+  std::vector<double> level_set_voxels_A = {0.5, 0.25};
 };
 
 // `scene`: structures loaded (common/representation.h load_scene_structures). An array
@@ -32,7 +39,11 @@ struct AreaOptions {
 // "probe_A", "area_A2", "rel_diff", "time_s"} or null (with "peer_note" saying why); for a
 // gaussian representation {"representation", "type", "surface", "atoms", "isovalue",
 // "spacing_A", "meshes": [{"mesher", "area_A2", "triangles", "time_s"}],
-// "rel_diff_rt_vs_vdb"}.
+// "rel_diff_rt_vs_vdb"}; for ses {"representation", "type", "surface", "atoms", "probe_A",
+// "exact_A2", "volume_A3", "exact_time_s", "level_set": [{"voxel_A", "area_A2", "volume_A3",
+// "time_s", "rel_diff"}], "level_set_extrapolated_A2", "peer": {"name": "pymol", "method",
+// "version", "area_A2", "triangles", "time_s", "dots_vdw_area_A2", "rel_diff"} or null with
+// "peer_note"}.
 nlohmann::json surface_areas(const Scene& scene, const AreaOptions& options = {});
 
 }  // namespace ocular::validate
