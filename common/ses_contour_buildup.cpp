@@ -48,20 +48,25 @@ std::vector<Vec3d> spiral(int count) {
   return p;
 }
 
+// A pole S off every exposed circle: the first spiral point whose margin min |a - S.n|
+// reaches kPoleMargin (the 1-form's antiderivative loses about eps / margin relative: far
+// below 1e-9 at 0.01), else the best of all 2048. With tens of circles a margin of 0.01
+// is found within a few candidates; demanding more would scan them all for most atoms.
+constexpr double kPoleMargin = 0.01;
 Vec3d choose_pole(const std::vector<Circle>& cs) {
-  static const std::vector<Vec3d> coarse = spiral(32), fine = spiral(2048);
+  static const std::vector<Vec3d> fine = spiral(2048);
   Vec3d best{0, 0, 1};
   double best_m = -1;
-  auto scan = [&](const std::vector<Vec3d>& cand) {
-    for (const Vec3d& S : cand) {
-      double m = HUGE_VAL;
-      for (const Circle& c : cs)
-        if (!c.covered) m = std::min(m, std::fabs(c.a - dot(S, c.n)));
-      if (m > best_m) { best_m = m; best = S; }
-    }
-  };
-  scan(coarse);
-  if (best_m < 0.02) scan(fine);
+  for (const Vec3d& S : fine) {
+    double m = HUGE_VAL;
+    for (const Circle& c : cs)
+      if (!c.covered) {
+        m = std::min(m, std::fabs(c.a - dot(S, c.n)));
+        if (m <= best_m) break;
+      }
+    if (m > best_m) { best_m = m; best = S; }
+    if (best_m >= kPoleMargin) break;
+  }
   return best;
 }
 
@@ -330,6 +335,8 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
     std::vector<SphereCap> caps;
     std::vector<uint32_t> cap_atom;
     std::vector<double> cap_d;
+    std::vector<uint32_t> touch;  // reused per candidate: no allocation in the inner loop
+    std::vector<Vec3d> dir;
     for (size_t ii = range.begin(); ii != range.end(); ++ii) {
       const uint32_t i = uint32_t(ii);
       const Vec3d ci = centers[i];
@@ -406,7 +413,7 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
           Vec3d base = cross(u, w);
           for (int sgn = -1; sgn <= 1; sgn += 2) {
             Vec3d x = (base + w * (sgn * root)) / W2;
-            std::vector<uint32_t> touch{i, cap_atom[c1], cap_atom[c2]};
+            touch.assign({i, cap_atom[c1], cap_atom[c2]});
             bool exposed = true;
             for (size_t l = 0; l < caps.size() && exposed; ++l) {
               if (l == c1 || l == c2) continue;
@@ -432,7 +439,7 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
             SesConcave cc;
             cc.center = ci + x * Ri;
             // Order the contacts counterclockwise seen from outside the probe sphere.
-            std::vector<Vec3d> dir;
+            dir.clear();
             Vec3d mean{0, 0, 0};
             for (uint32_t a : touch) { dir.push_back(normalize(centers[a] - cc.center)); mean += dir.back(); }
             if (touch.size() == 3) {
@@ -444,7 +451,7 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
               std::sort(ang.begin(), ang.end());
               for (size_t k = 0; k < touch.size(); ++k) touch[k] = ang[k].second;
             }
-            cc.atoms = std::move(touch);
+            cc.atoms = touch;
             res.concave.push_back(std::move(cc));
           }
         }
