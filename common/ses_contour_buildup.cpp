@@ -53,15 +53,15 @@ std::vector<Vec3d> spiral(int count) {
 // below 1e-9 at 0.01), else the best of all 2048. With tens of circles a margin of 0.01
 // is found within a few candidates; demanding more would scan them all for most atoms.
 constexpr double kPoleMargin = 0.01;
-Vec3d choose_pole(const std::vector<Circle>& cs) {
+Vec3d choose_pole(const Circle* cs, size_t m_circles) {
   static const std::vector<Vec3d> fine = spiral(2048);
   Vec3d best{0, 0, 1};
   double best_m = -1;
   for (const Vec3d& S : fine) {
     double m = HUGE_VAL;
-    for (const Circle& c : cs)
-      if (!c.covered) {
-        m = std::min(m, std::fabs(c.a - dot(S, c.n)));
+    for (size_t k = 0; k < m_circles; ++k)
+      if (!cs[k].covered) {
+        m = std::min(m, std::fabs(cs[k].a - dot(S, cs[k].n)));
         if (m <= best_m) break;
       }
     if (m > best_m) { best_m = m; best = S; }
@@ -108,8 +108,13 @@ CapRegion exposed_region(const std::vector<SphereCap>& caps) {
     out.area = 4 * kPi;
     return out;
   }
-  std::vector<Circle> cs(m);
+  // Per-thread scratch: the circles' interval lists keep their capacity across atoms.
+  thread_local std::vector<Circle> scratch;
+  if (scratch.size() < m) scratch.resize(m);
+  Circle* const cs = scratch.data();
   for (size_t j = 0; j < m; ++j) {
+    cs[j].covered = false;
+    cs[j].covered_iv.clear();
     cs[j].n = caps[j].n;
     cs[j].a = caps[j].a;
     cs[j].s = std::sqrt((1 - caps[j].a) * (1 + caps[j].a));
@@ -173,11 +178,11 @@ CapRegion exposed_region(const std::vector<SphereCap>& caps) {
     }
   }
   bool all_covered = true;
-  for (const Circle& c : cs) all_covered = all_covered && c.covered;
+  for (size_t j = 0; j < m; ++j) all_covered = all_covered && cs[j].covered;
   if (everything || all_covered) return out;  // union of caps = sphere: area 0
 
   // Exposed arcs per circle: the gaps of the covered intervals.
-  std::vector<Interval> iv;
+  thread_local std::vector<Interval> iv;
   for (size_t j = 0; j < m; ++j) {
     Circle& c = cs[j];
     if (c.covered) continue;
@@ -210,7 +215,7 @@ CapRegion exposed_region(const std::vector<SphereCap>& caps) {
   // traversed from t2 to t1 (the cap on the right, the region on the left). On circle c:
   // x cross x' = s^2 n - a s (e1 cos t + e2 sin t), so the integral over [t1, t2] is
   // s^2 n (t2 - t1) - a s (e1 (sin t2 - sin t1) - e2 (cos t2 - cos t1)).
-  const Vec3d S = choose_pole(cs);
+  const Vec3d S = choose_pole(cs, m);
   const Vec3d N = -S;
   double sum = 0;
   Vec3d mom{0, 0, 0};
@@ -227,8 +232,8 @@ CapRegion exposed_region(const std::vector<SphereCap>& caps) {
     }
   }
   bool pole_exposed = true;
-  for (const Circle& c : cs)
-    if (!(dot(S, c.n) < c.a)) { pole_exposed = false; break; }
+  for (size_t j = 0; j < m; ++j)
+    if (!(dot(S, cs[j].n) < cs[j].a)) { pole_exposed = false; break; }
   out.area = std::clamp(sum + (pole_exposed ? 4 * kPi : 0.0), 0.0, 4 * kPi);
   out.moment = mom;
   return out;
