@@ -8,4 +8,5 @@ set(OCULAR_GPU_CL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/gaussian_density.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gaussian_surface_mesher.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/marching_cubes.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ses_contour_buildup_cl.cpp
 )
