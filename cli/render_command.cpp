@@ -132,6 +132,9 @@ void print_rt_stats(const gpu::RtStats& st) {
                "shade %.4f s; readback %.4f s; total %.4f s; GL %s%s%s\n",
                st.upload_s, st.ao_volume_s, st.geometry_s, st.ao_pass_s, st.shade_s, st.readback_s, st.total_s,
                st.gl_renderer.c_str(), st.cl_device.empty() ? "" : "; CL ", st.cl_device.c_str());
+  if (st.ses_convex + st.ses_tori + st.ses_probes > 0)
+    std::fprintf(stderr, "ocular: stats: SES Contour-Buildup (OpenCL) %.4f s; %zu convex, %zu saddle, %zu concave patches\n",
+                 st.ses_build_s, st.ses_convex, st.ses_tori, st.ses_probes);
 }
 
 int run_render(const RenderArgs& args) {
@@ -167,10 +170,13 @@ int run_render(const RenderArgs& args) {
     const AoMethod method = gpu::realtime_ao_method(scene.ao.method);
     frame = backend.render(geometry, camera, scene, method, &st);
     if (args.stats) print_rt_stats(st);
-    std::snprintf(buf, sizeof buf, "%zu primitives + %zu Gaussian surface%s (%zu triangles), rt, AO %s, %.3f s",
+    std::snprintf(buf, sizeof buf, "%zu primitives + %zu Gaussian surface%s (%zu triangles)%s, rt, AO %s, %.3f s",
                   geometry.spheres.size() + geometry.cylinders.size(), geometry.gaussian_surfaces.size(),
-                  geometry.gaussian_surfaces.size() == 1 ? "" : "s", size_t(st.mesh_triangles), to_string(method),
-                  st.total_s);
+                  geometry.gaussian_surfaces.size() == 1 ? "" : "s", size_t(st.mesh_triangles),
+                  geometry.ses_surfaces.empty()
+                      ? ""
+                      : (" + " + std::to_string(st.ses_convex + st.ses_tori + st.ses_probes) + " SES patches").c_str(),
+                  to_string(method), st.total_s);
     summary = buf;
   } else {
     EmbreeDevice device;

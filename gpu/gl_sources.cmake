@@ -6,5 +6,6 @@ set(OCULAR_GPU_GL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/rt_gbuffer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/rt_mesh_pass.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/rt_renderer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/rt_ses_pass.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/rt_view.cpp
 )

@@ -10,6 +10,8 @@
 #include "gpu/cl_context.h"
 #include "gpu/gaussian_surface_mesher.h"
 #include "gpu/rt_mesh_pass.h"
+#include "gpu/rt_view.h"
+#include "gpu/ses_contour_buildup_cl.h"
 
 namespace ocular::gpu {
 
@@ -21,7 +23,9 @@ struct RtBackend::Impl {
   AoVolume volume;
   std::vector<GaussianSurfaceMesh> meshes;      // one per Gaussian surface, rebuilt per frame
   std::vector<std::vector<int32_t>> proxy_index; // per mesh vertex: its atom's AO proxy
-  SceneGeometry ao_geometry;                     // glyphs + Gaussian atoms as spheres (object AO)
+  std::unique_ptr<SesContourBuildupCl> ses_builder;
+  std::vector<SesPatchBuffers> ses_patches;      // one per SES, rebuilt per frame
+  SceneGeometry ao_geometry;                     // glyphs + Gaussian and SES atoms as spheres (object AO)
 
   void ensure_cl() {
     if (!cl) cl = std::make_unique<ClContext>();
@@ -45,6 +49,18 @@ void add_gaussian_proxies(const SceneGeometry& g, SceneGeometry* out, std::vecto
     }
 }
 
+// SES atoms enter the object-space AO as their van der Waals spheres, after the Gaussian
+// atoms, in the order of the surfaces' atoms (RtMeshInput::SesItem::proxy_base).
+void add_ses_proxies(const SceneGeometry& g, SceneGeometry* out, std::vector<PrimitiveVolume>* proxies) {
+  constexpr double kPi = 3.14159265358979323846;
+  for (const SesSurfacePrim& s : g.ses_surfaces)
+    for (const SesAtom& a : s.atoms) {
+      const double r = std::isfinite(a.radius_A) && a.radius_A > 0 ? a.radius_A : 0.0;
+      if (out) out->spheres.push_back({a.center, r, a.color, a.atom_id});
+      proxies->push_back({a.center, 4.0 / 3.0 * kPi * r * r * r});
+    }
+}
+
 }  // namespace
 
 RtBackend::RtBackend() : impl_(std::make_unique<Impl>()) {}
@@ -58,8 +74,6 @@ Frame RtBackend::render(const SceneGeometry& geometry, const Camera& camera, con
     throw InputError("the real-time backend has no ray-traced AO: use --ao object|screen|darkening|none");
   if (!geometry.meshes.empty())
     throw InputError("the real-time backend draws the meshes of Gaussian surfaces it builds, not explicit meshes");
-  if (!geometry.ses_surfaces.empty())
-    throw InputError("the real-time backend does not draw the solvent excluded surface yet: use --backend ref");
   const auto t0 = std::chrono::steady_clock::now();
   Impl& I = *impl_;
   // Gaussian surfaces: OpenCL density map + marching cubes, one mesh per surface (the
@@ -88,6 +102,26 @@ Frame RtBackend::render(const SceneGeometry& geometry, const Camera& camera, con
     }
     add_gaussian_proxies(geometry, nullptr, &mesh_input.proxies);
   }
+  // Solvent excluded surfaces: OpenCL Contour-Buildup per frame, patches relative to the
+  // local origin the renderer's view uses (the same bounds give the same origin).
+  double ses_build_s = 0;
+  const bool ses = !geometry.ses_surfaces.empty();
+  if (ses) {
+    I.ensure_cl();
+    if (!I.ses_builder) I.ses_builder = std::make_unique<SesContourBuildupCl>(*I.cl);
+    const Vec3d local_origin = make_rt_view(camera, geometry.bounds()).local_origin;
+    I.ses_patches.resize(geometry.ses_surfaces.size());
+    const auto ts = std::chrono::steady_clock::now();
+    for (size_t k = 0; k < geometry.ses_surfaces.size(); ++k)
+      I.ses_patches[k] = I.ses_builder->build(geometry.ses_surfaces[k], local_origin);
+    ses_build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+    int32_t proxy_base = int32_t(mesh_input.proxies.size());
+    for (size_t k = 0; k < geometry.ses_surfaces.size(); ++k) {
+      mesh_input.ses.push_back({&I.ses_patches[k], local_origin, proxy_base});
+      proxy_base += int32_t(geometry.ses_surfaces[k].atoms.size());
+    }
+    add_ses_proxies(geometry, nullptr, &mesh_input.proxies);
+  }
   double volume_s = 0;
   const AoVolume* volume = nullptr;
   if (method == AoMethod::Object) {
@@ -96,12 +130,14 @@ Frame RtBackend::render(const SceneGeometry& geometry, const Camera& camera, con
     AoVolumeParams p;
     p.resolution = settings.ao.volume_resolution;
     const auto tv = std::chrono::steady_clock::now();
-    if (surfaces) {
+    if (surfaces || ses) {
       I.ao_geometry.spheres = geometry.spheres;
       I.ao_geometry.cylinders = geometry.cylinders;
       I.ao_geometry.gaussian_surfaces.clear();
+      I.ao_geometry.ses_surfaces.clear();
       std::vector<PrimitiveVolume> unused;
       add_gaussian_proxies(geometry, &I.ao_geometry, &unused);
+      add_ses_proxies(geometry, &I.ao_geometry, &unused);
       I.volume_builder->build(I.ao_geometry, p, &I.volume);
     } else {
       I.volume_builder->build(geometry, p, &I.volume);
@@ -112,8 +148,9 @@ Frame RtBackend::render(const SceneGeometry& geometry, const Camera& camera, con
   if (stats) {
     stats->density_s = density_s;
     stats->mc_s = mc_s;
+    stats->ses_build_s = ses_build_s;
   }
-  Frame f = I.gl.render(geometry, camera, settings, method, volume, surfaces ? &mesh_input : nullptr, stats);
+  Frame f = I.gl.render(geometry, camera, settings, method, volume, surfaces || ses ? &mesh_input : nullptr, stats);
   if (stats) {
     stats->ao_volume_s = volume_s;
     stats->cl_device = impl_->cl ? impl_->cl->describe() : "";
@@ -126,6 +163,16 @@ Frame RtBackend::render(const SceneGeometry& geometry, const Camera& camera, con
     f.metadata["ocular:gaussian_surface"] =
         "rt: OpenCL density + marching cubes, " + std::to_string(tris) + " triangles, H=" +
         std::to_string(geometry.gaussian_surfaces[0].grid_spacing_A) + "A";
+  }
+  if (ses) {
+    size_t tori = 0, probes = 0;
+    for (const SesPatchBuffers& b : I.ses_patches) {
+      tori += b.tori.size();
+      probes += b.probes.size();
+    }
+    f.metadata["ocular:ses_surface"] = "rt: OpenCL Contour-Buildup + GLSL ray casting (float), " +
+                                       std::to_string(tori) + " saddle arcs, " + std::to_string(probes) +
+                                       " concave patches, probe=" + std::to_string(geometry.ses_surfaces[0].probe_A) + "A";
   }
   return f;
 }

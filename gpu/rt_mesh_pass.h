@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "common/triangle_mesh.h"
+#include "common/vec3.h"
 #include "gpu/gl_objects.h"
 #include "gpu/gl_program.h"
 #include "gpu/rt_gbuffer.h"
+#include "gpu/ses_patches_gpu.h"
 
 namespace ocular::gpu {
 
@@ -25,9 +27,16 @@ struct RtMeshInput {
     const std::vector<int32_t>* proxy_index = nullptr;
   };
   std::vector<Item> meshes;
-  // Object-space AO proxies of the meshes' atoms, after the glyphs' primitives.
+  // Solvent excluded surfaces (gpu/rt_ses_pass.h), drawn after the meshes.
+  struct SesItem {
+    const SesPatchBuffers* patches = nullptr;
+    Vec3d local_origin;      // the origin the patches are relative to (world, A)
+    int32_t proxy_base = 0;  // index among `proxies` of the proxy of its atom 0 (atoms in order)
+  };
+  std::vector<SesItem> ses;
+  // Object-space AO proxies of the meshes' and the SES' atoms, after the glyphs' primitives.
   std::vector<PrimitiveVolume> proxies;
-  bool empty() const { return meshes.empty(); }
+  bool empty() const { return meshes.empty() && ses.empty(); }
 };
 
 struct MeshVertexGpu {

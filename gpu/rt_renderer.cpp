@@ -14,6 +14,7 @@
 #include "gpu/gl_program.h"
 #include "gpu/rt_ao_passes.h"
 #include "gpu/rt_gbuffer.h"
+#include "gpu/rt_ses_pass.h"
 #include "gpu/rt_view.h"
 
 namespace ocular::gpu {
@@ -55,6 +56,7 @@ struct RtRenderer::Impl {
   EglContext context;  // first: created before and destroyed after every GL object
   GlyphPass glyphs;
   MeshPass mesh;
+  SesPass ses;
   AoPasses ao;
   GlProgram shade{"fullscreen_vs.glsl", "shade_fs.glsl"};
   GlVertexArray vao = make_vertex_array();
@@ -83,7 +85,8 @@ RtRenderer::~RtRenderer() = default;
 
 const std::string& RtRenderer::gl_renderer() const { return impl_->context.renderer(); }
 const std::string& RtRenderer::gl_version() const { return impl_->context.version(); }
-int RtRenderer::program_builds() const { return impl_->glyphs.program_builds() + impl_->mesh.program_builds() + impl_->ao.program_builds() + 1; }
+int RtRenderer::program_builds() const { return impl_->glyphs.program_builds() + impl_->mesh.program_builds() +
+                                          impl_->ses.program_builds() + impl_->ao.program_builds() + 1; }
 int RtRenderer::target_allocations() const { return impl_->targets.allocations; }
 
 Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, AoMethod method,
@@ -110,12 +113,17 @@ Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, co
   I.primitives = I.glyphs.volumes();
   if (meshes && !meshes->empty()) {
     I.mesh.upload(*meshes, view.local_origin, glyph_prims);
+    I.ses.upload(*meshes, view.local_origin, glyph_prims);
     I.primitives.insert(I.primitives.end(), meshes->proxies.begin(), meshes->proxies.end());
     if (meshes->proxies.empty()) I.primitives.push_back({view.local_origin, 0.0});  // proxy 0 stands in
   } else {
     I.mesh.upload(RtMeshInput{}, view.local_origin, glyph_prims);
+    I.ses.upload(RtMeshInput{}, view.local_origin, glyph_prims);
   }
   st.mesh_triangles = I.mesh.triangle_count();
+  st.ses_convex = I.ses.convex_count();
+  st.ses_tori = I.ses.torus_count();
+  st.ses_probes = I.ses.probe_count();
   I.view_ubo.upload(&view.uniforms, sizeof(ViewUniforms));
   I.view_ubo.bind_uniform(0);
   std::vector<LightGpu> lights;
@@ -135,6 +143,7 @@ Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, co
   t = Clock::now();
   I.glyphs.draw(I.targets);
   I.mesh.draw(I.targets);
+  I.ses.draw(I.targets);
   glFinish();
   st.geometry_s = seconds_since(t);
 
@@ -221,6 +230,7 @@ Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, co
     st.cl_device = stats_out->cl_device;
     st.density_s = stats_out->density_s;
     st.mc_s = stats_out->mc_s;
+    st.ses_build_s = stats_out->ses_build_s;
     *stats_out = st;
   }
   return frame;

@@ -24,7 +24,11 @@ struct RtStats {
   double readback_s = 0;     // AOV planes back to the host
   double density_s = 0;      // Gaussian surfaces: OpenCL density maps (rt_backend)
   double mc_s = 0;           // Gaussian surfaces: OpenCL marching cubes incl. readback (rt_backend)
+  double ses_build_s = 0;    // solvent excluded surfaces: OpenCL Contour-Buildup incl. readback (rt_backend)
   size_t mesh_triangles = 0; // triangles drawn by the mesh pass
+  size_t ses_convex = 0;     // SES pass: convex patches (non-buried atoms), saddle arcs (tori), fixed probes
+  size_t ses_tori = 0;
+  size_t ses_probes = 0;
   double total_s = 0;
   std::string gl_renderer;   // GL_RENDERER string
   std::string cl_device;     // OpenCL device (object-space AO only)
@@ -48,10 +52,11 @@ class RtRenderer {
   // stats->ao_volume_s and cl_device are left for the caller (the volume is its input).
   Frame render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, AoMethod method,
                const AoVolume* volume, RtStats* stats = nullptr);
-  // The same with triangle meshes (the Gaussian surfaces, gpu/rt_mesh_pass.h) drawn into
-  // the G-buffer after the glyphs; `meshes` may be null. With object-space AO, `volume`
-  // must hold the meshes' proxies after the glyphs (rt_backend.cpp does this).
-  // stats->density_s and mc_s are left for the caller, like ao_volume_s.
+  // The same with triangle meshes (the Gaussian surfaces, gpu/rt_mesh_pass.h) and solvent
+  // excluded surfaces (RtMeshInput::ses, gpu/rt_ses_pass.h) drawn into the G-buffer after
+  // the glyphs, in that order; `meshes` may be null. With object-space AO, `volume` must
+  // hold the meshes' and SES' proxies after the glyphs (rt_backend.cpp does this).
+  // stats->density_s, mc_s and ses_build_s are left for the caller, like ao_volume_s.
   Frame render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, AoMethod method,
                const AoVolume* volume, const RtMeshInput* meshes, RtStats* stats);
 
