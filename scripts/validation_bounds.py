@@ -6,12 +6,14 @@ Usage (from the repository root):
   build/cli/ocular validate scenes/validation/*.json --scale 0.25 --report /tmp/quarter
   python3 scripts/validation_bounds.py /tmp/full/report.json /tmp/quarter/report.json
 
-The bounds must hold at both sizes (CI runs the quarter size). Rules (scenes/validation/README.md):
+The bounds must hold at both sizes (CI runs the quarter size); scenes not in the reports are
+left as they are. Rules (scenes/validation/README.md):
   all methods: coverage_iou >= 0.9999, depth_mae_A <= 0.002, depth_p99_A <= 0.001,
                normal_mean_deg <= 0.02, normal_p99_deg <= 0.01 (the two backends share the
                camera and intersect the same primitives; measured ~1e-5 A, ~1e-3 deg),
                each widened to 1.5 x the measurement (coverage: measurement - 0.002) where
-               rt approximates the geometry (the Gaussian surface's mesh);
+               rt approximates the geometry (the Gaussian surface's mesh); holes_px,
+               speckles_px, nonfinite_px <= 0 where none was measured (else 1.5 x);
   each approximation: ao_mae <= 1.05 * max + 0.003, ao_pearson >= min - 0.03,
                ao_bias within [min - 0.02, max + 0.02], flip_mean <= 1.05 * max + 0.003,
                ssim >= min - 0.01;
@@ -71,6 +73,9 @@ def main(reports):
     for path in sorted(glob.glob("scenes/validation/*.json")):
         s = json.load(open(path))
         name = s["validate"]["name"]
+        if not any(scene == name for (scene, _) in vals):
+            print("%s: not in the reports, left as it is" % path)
+            continue
         # Geometry: the fixed bounds for glyphs (both backends intersect the same
         # primitives), widened to 1.5 x the measurement where rt approximates the geometry
         # itself (the Gaussian surface: a marching-cubes mesh against the exact level set).
@@ -85,6 +90,12 @@ def main(reports):
                        "depth_p99_A": {"max": max(0.001, up(1.5 * max(geo["depth_p99_A"])))},
                        "normal_mean_deg": {"max": max(0.02, up(1.5 * max(geo["normal_mean_deg"])))},
                        "normal_p99_deg": {"max": max(0.01, up(1.5 * max(geo["normal_p99_deg"])))}}}
+        # Artifacts (reports that have them): none at all where none was measured, else
+        # 1.5 x the measurement.
+        for k in ("holes_px", "speckles_px", "nonfinite_px"):
+            got = [x for (scene, _), v in vals.items() if scene == name for x in v.get(k, []) if x is not None]
+            if got:
+                exp["all"][k] = {"max": 0 if max(got) == 0 else math.ceil(1.5 * max(got))}
         for method in s["validate"].get("ao_methods", ["object", "screen", "darkening", "none"]):
             v = vals[(name, method)]
             if not v:
