@@ -17,6 +17,7 @@
 #include "gpu/egl_context.h"
 #include "gpu/rt_backend.h"
 #include "tests/gpu_test_support.h"
+#include "tests/rt_test_support.h"
 #include "validate/image_metrics.h"
 #include "tests/test_paths.h"
 
@@ -24,13 +25,6 @@ using namespace ocular;
 
 namespace {
 
-#define REQUIRE_CL_AND_GL()                                     \
-  do {                                                          \
-    std::string why_;                                           \
-    bool ok_ = gpu::ClContext::available(&why_);                \
-    if (ok_) ok_ = gpu::EglContext::available(&why_);           \
-    OCULAR_REQUIRE_DEVICE(ok_, why_);                           \
-  } while (0)
 
 gpu::RtBackend& backend() {
   static std::unique_ptr<gpu::RtBackend> b = std::make_unique<gpu::RtBackend>();

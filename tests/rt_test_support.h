@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "gpu/cl_context.h"
 #include "gpu/egl_context.h"
 #include "gpu/rt_renderer.h"
 #include "tests/gpu_test_support.h"
@@ -14,6 +15,15 @@
     std::string why_;                                  \
     bool ok_ = ::ocular::gpu::EglContext::available(&why_); \
     OCULAR_REQUIRE_DEVICE(ok_, why_);                  \
+  } while (0)
+
+// OpenCL and EGL both (rt_backend with Gaussian or solvent excluded surfaces, object AO).
+#define REQUIRE_CL_AND_GL()                                         \
+  do {                                                              \
+    std::string why_;                                               \
+    bool ok_ = ::ocular::gpu::ClContext::available(&why_);          \
+    if (ok_) ok_ = ::ocular::gpu::EglContext::available(&why_);     \
+    OCULAR_REQUIRE_DEVICE(ok_, why_);                               \
   } while (0)
 
 namespace ocular::test {

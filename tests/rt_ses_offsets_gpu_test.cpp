@@ -1,0 +1,81 @@
+// Float against double at the extremes (issue 6, item 7): crambin's SES rendered by rt
+// (OpenCL Contour-Buildup and GLSL ray casting in single precision) and by the reference
+// (double precision) with the molecule 0 to 1e6 A from the origin, and at probe radii 0.01
+// to 10 A. Both work in coordinates relative to the molecule, so rt's artifact counts
+// (holes, speckles, non-finite pixels) must stay 0 and its depth error float-sized at every
+// offset. One JSON line per case with the counts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "common/camera.h"
+#include "common/representation.h"
+#include "common/structure_io.h"
+#include "cpu_ref/embree_scene.h"
+#include "cpu_ref/reference_renderer.h"
+#include "gpu/rt_backend.h"
+#include "tests/rt_test_support.h"
+#include "tests/test_paths.h"
+#include "validate/image_metrics.h"
+
+namespace ocular {
+namespace {
+
+gpu::RtBackend& backend() {
+  static std::unique_ptr<gpu::RtBackend> b = std::make_unique<gpu::RtBackend>();
+  return *b;
+}
+
+struct Case {
+  double probe;
+  double offset;
+};
+
+class RtSesOffsets : public ::testing::TestWithParam<Case> {};
+
+TEST_P(RtSesOffsets, NoArtifactsFloatAgainstDouble) {
+  REQUIRE_CL_AND_GL();
+  const Case cs = GetParam();
+  const Structure s = load_structure(test::scenes_dir() + "/structures/1crn.pdb");
+  SceneGeometry g;
+  SesSurfacePrim surf;
+  surf.probe_A = cs.probe;
+  const Vec3d off{cs.offset, -0.5 * cs.offset, 0.25 * cs.offset};
+  for (size_t i = 0; i < s.atom_count(); ++i)
+    surf.atoms.push_back({s.position[i] + off, s.vdw_radius_A[i], Rgb(0.7f, 0.6f, 0.5f), int32_t(i)});
+  g.ses_surfaces.push_back(surf);
+  Scene sc;
+  sc.image.width = 200;
+  sc.image.height = 150;
+  sc.ao.method = AoMethod::None;
+  const Camera cam = make_camera(sc, g);
+  EmbreeDevice dev;
+  EmbreeScene es(dev, g);
+  ReferenceOptions ro;
+  ro.spp = 1;
+  ro.min_spp = 1;
+  ro.ao_rays_per_sample = 1;
+  const Frame ref = render_reference(es, cam, sc, ro);
+  const Frame rt = backend().render(g, cam, sc, AoMethod::None);
+  const validate::ImageMetrics m = validate::compare_frames(ref, rt);
+  ASSERT_TRUE(m.depth_p99_A && m.holes_px && m.speckles_px && m.nonfinite_px && m.coverage_iou);
+  std::printf("{\"test\":\"rt_ses_offsets\",\"probe_A\":%g,\"offset_A\":%g,\"coverage_iou\":%.6f,\"depth_p99_A\":%.3g,"
+              "\"depth_max_A\":%.3g,\"normal_p99_deg\":%.3g,\"holes_px\":%g,\"speckles_px\":%g,\"nonfinite_px\":%g}\n",
+              cs.probe, cs.offset, *m.coverage_iou, *m.depth_p99_A, *m.depth_max_A, *m.normal_p99_deg, *m.holes_px,
+              *m.speckles_px, *m.nonfinite_px);
+  EXPECT_GT(m.compared_px, 5000u);
+  EXPECT_EQ(*m.nonfinite_px, 0);
+  EXPECT_EQ(*m.holes_px, 0);
+  EXPECT_EQ(*m.speckles_px, 0);
+  EXPECT_GE(*m.coverage_iou, 0.999);
+  EXPECT_LT(*m.depth_p99_A, 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(ProbesAndOffsets, RtSesOffsets,
+                         ::testing::Values(Case{1.4, 0}, Case{1.4, 1e4}, Case{1.4, 1e5}, Case{1.4, 1e6}, Case{0.01, 0},
+                                           Case{0.5, 0}, Case{3.0, 0}, Case{10.0, 0}, Case{10.0, 1e6}));
+
+}  // namespace
+}  // namespace ocular
