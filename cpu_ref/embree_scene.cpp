@@ -54,6 +54,17 @@ void set_float_ray(RTCRay* r, const Vec3d& org, const Vec3d& dir, double tmin, d
   r->flags = 0;
 }
 
+// A user geometry's accepted hit: the float t and normal Embree keeps, and the ids.
+void record_hit(const RTCIntersectFunctionNArguments* args, double t, const Vec3d& n) {
+  RTCRayHit* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);  // N == 1: rtcIntersect1 only
+  rh->ray.tfar = float(t);
+  rh->hit.Ng_x = float(n.x); rh->hit.Ng_y = float(n.y); rh->hit.Ng_z = float(n.z);
+  rh->hit.u = 0; rh->hit.v = 0;
+  rh->hit.primID = args->primID;
+  rh->hit.geomID = args->geomID;
+  rh->hit.instID[0] = args->context->instID[0];
+}
+
 }  // namespace
 
 EmbreeDevice::EmbreeDevice() {
@@ -211,12 +222,7 @@ void EmbreeScene::cylinder_intersect_cb(const RTCIntersectFunctionNArguments* ar
   if (!intersect_cylinder(ctx->org, ctx->dir, c.p0, c.p1, c.r, c.cap0, c.cap1, double(rh->ray.tnear),
                           double(rh->ray.tfar), &h))
     return;
-  rh->ray.tfar = float(h.t);
-  rh->hit.Ng_x = float(h.normal.x); rh->hit.Ng_y = float(h.normal.y); rh->hit.Ng_z = float(h.normal.z);
-  rh->hit.u = 0; rh->hit.v = 0;
-  rh->hit.primID = args->primID;
-  rh->hit.geomID = args->geomID;
-  rh->hit.instID[0] = args->context->instID[0];
+  record_hit(args, h.t, h.normal);
 }
 
 void EmbreeScene::cylinder_occluded_cb(const RTCOccludedFunctionNArguments* args) {
@@ -250,12 +256,7 @@ void EmbreeScene::gaussian_intersect_cb(const RTCIntersectFunctionNArguments* ar
     return;
   ctx->gaussian_t = t;
   ctx->gaussian_prim = args->primID;
-  rh->ray.tfar = float(t);
-  rh->hit.Ng_x = 0; rh->hit.Ng_y = 0; rh->hit.Ng_z = 1;  // the normal is evaluated exactly afterwards
-  rh->hit.u = 0; rh->hit.v = 0;
-  rh->hit.primID = args->primID;
-  rh->hit.geomID = args->geomID;
-  rh->hit.instID[0] = args->context->instID[0];
+  record_hit(args, t, Vec3d{0, 0, 1});  // the normal is evaluated exactly afterwards
 }
 
 void EmbreeScene::gaussian_occluded_cb(const RTCOccludedFunctionNArguments* args) {
@@ -289,12 +290,7 @@ void EmbreeScene::ses_intersect_cb(const RTCIntersectFunctionNArguments* args) {
   SesPatchHit h;
   if (!self->ses_[sp.surface]->intersect(sp.prim, ctx->org, ctx->dir, double(rh->ray.tnear), tmax, &h)) return;
   ctx->ses_hit = h;
-  rh->ray.tfar = float(h.t);
-  rh->hit.Ng_x = float(h.normal.x); rh->hit.Ng_y = float(h.normal.y); rh->hit.Ng_z = float(h.normal.z);
-  rh->hit.u = 0; rh->hit.v = 0;
-  rh->hit.primID = args->primID;
-  rh->hit.geomID = args->geomID;
-  rh->hit.instID[0] = args->context->instID[0];
+  record_hit(args, h.t, h.normal);
 }
 
 void EmbreeScene::ses_occluded_cb(const RTCOccludedFunctionNArguments* args) {

@@ -18,6 +18,7 @@
 #include "gpu/cl_context.h"
 #include "gpu/gaussian_density.h"
 #include "gpu/gaussian_surface_mesher.h"
+#include "tests/cl_test_support.h"
 #include "tests/gpu_test_support.h"
 #include "tests/test_paths.h"
 
@@ -28,17 +29,8 @@ namespace {
 
 const double kPi = 3.14159265358979323846;
 
-#define REQUIRE_CL()                                 \
-  do {                                               \
-    std::string why_;                                \
-    bool ok_ = ClContext::available(&why_);          \
-    OCULAR_REQUIRE_DEVICE(ok_, why_);                \
-  } while (0)
 
-ClContext& cl() {
-  static std::unique_ptr<ClContext> c = std::make_unique<ClContext>();
-  return *c;
-}
+ClContext& cl() { return test::shared_cl_context(); }
 
 GaussianSurfacePrim crambin_surface(double spacing) {
   Scene s = scene_for_structure(test::scenes_dir() + "/structures/1crn.pdb", ReprType::Gaussian);

@@ -25,6 +25,7 @@
 #include "gpu/egl_context.h"
 #include "gpu/rt_ao_passes.h"
 #include "gpu/rt_renderer.h"
+#include "tests/cl_test_support.h"
 #include "tests/gpu_test_support.h"
 #include "tests/rt_test_support.h"
 #include "tests/test_paths.h"
@@ -252,12 +253,6 @@ TEST(RtAo, MethodsDifferOnCrambinAndNoneIsOne) {
     }
 }
 
-#define REQUIRE_CL()                                   \
-  do {                                                 \
-    std::string why_;                                  \
-    bool ok_ = gpu::ClContext::available(&why_);       \
-    OCULAR_REQUIRE_DEVICE(ok_, why_);                  \
-  } while (0)
 
 struct ClBuilder {
   gpu::ClContext cl;

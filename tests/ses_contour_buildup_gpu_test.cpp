@@ -26,6 +26,7 @@
 #include "common/structure_io.h"
 #include "gpu/cl_context.h"
 #include "gpu/ses_contour_buildup_cl.h"
+#include "tests/cl_test_support.h"
 #include "tests/gpu_test_support.h"
 #include "tests/test_paths.h"
 
@@ -36,17 +37,8 @@ namespace {
 
 const double kPi = 3.14159265358979323846;
 
-#define REQUIRE_CL()                        \
-  do {                                      \
-    std::string why_;                       \
-    bool ok_ = ClContext::available(&why_); \
-    OCULAR_REQUIRE_DEVICE(ok_, why_);       \
-  } while (0)
 
-ClContext& cl() {
-  static std::unique_ptr<ClContext> c = std::make_unique<ClContext>();
-  return *c;
-}
+ClContext& cl() { return test::shared_cl_context(); }
 
 SesContourBuildupCl& builder() {
   static std::unique_ptr<SesContourBuildupCl> b = std::make_unique<SesContourBuildupCl>(cl());
