@@ -7,14 +7,13 @@
 // buried atoms are culled.
 #include "view.glsl"
 #include "ses_common.glsl"
+#include "sphere_quad.glsl"
 
 uniform int ses_kind;  // 0 convex (instance = atom), 1 saddle (torus), 2 concave (probe)
 
 flat out int v_index;
 flat out vec4 v_bound;
 flat out vec4 v_saddle;  // saddle: xy z range, z largest axis distance (torus frame), w ses_torus_bound  // the glyph's bounding sphere (local, shifted): fragments whose ray misses it are discarded
-
-const float MARGIN = 1.001;
 
 void main() {
   v_index = gl_InstanceID;
@@ -48,27 +47,5 @@ void main() {
     gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
     return;
   }
-  if (view_is_ortho()) {
-    vec3 p = c - view.forward.xyz * r + (view.right.xyz * corner.x + view.up.xyz * corner.y) * (r * MARGIN);
-    gl_Position = view.view_proj * vec4(p, 1.0);
-    return;
-  }
-  vec3 w = c - view.eye.xyz;
-  float d = length(w);
-  if (dot(w, view.forward.xyz) < -r) {
-    gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
-    return;
-  }
-  if (d <= r * 1.0001) {
-    gl_Position = vec4(corner, -1.0, 1.0);
-    return;
-  }
-  vec3 wn = w / d;
-  vec3 e1 = cross(wn, view.up.xyz);
-  if (dot(e1, e1) < 1e-8) e1 = cross(wn, view.right.xyz);
-  e1 = normalize(e1);
-  vec3 e2 = cross(e1, wn);
-  float h = r * sqrt((d - r) / (d + r)) * MARGIN;
-  vec3 p = c - wn * r + (e1 * corner.x + e2 * corner.y) * h;
-  gl_Position = view.view_proj * vec4(p, 1.0);
+  gl_Position = sphere_quad_position(c, r, corner);
 }
