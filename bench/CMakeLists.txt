@@ -35,3 +35,10 @@ target_compile_definitions(ocular_gaussian_bench PRIVATE OCULAR_SOURCE_DIR="${PR
 add_executable(ocular_area_bench area_bench.cpp)
 target_link_libraries(ocular_area_bench PRIVATE ocular_common nlohmann_json::nlohmann_json)
 target_compile_definitions(ocular_area_bench PRIVATE OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The analytic SES (issue 6): Contour-Buildup per backend vs atom count, PyMOL and the
+# OpenVDB level set side by side, frame times (JSON lines).
+add_executable(ocular_ses_bench ses_bench.cpp)
+target_link_libraries(ocular_ses_bench PRIVATE ocular_validate ocular_cpu_ref ocular_gpu ocular_common
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(ocular_ses_bench PRIVATE OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
