@@ -11,7 +11,9 @@
 #include <memory>
 
 #include "common/camera.h"
+#include "common/protor_radii.h"
 #include "common/representation.h"
+#include "common/selection.h"
 #include "common/structure_io.h"
 #include "cpu_ref/embree_scene.h"
 #include "cpu_ref/reference_renderer.h"
@@ -76,6 +78,45 @@ TEST_P(RtSesOffsets, NoArtifactsFloatAgainstDouble) {
 INSTANTIATE_TEST_SUITE_P(ProbesAndOffsets, RtSesOffsets,
                          ::testing::Values(Case{1.4, 0}, Case{1.4, 1e4}, Case{1.4, 1e5}, Case{1.4, 1e6}, Case{0.01, 0},
                                            Case{0.5, 0}, Case{3.0, 0}, Case{10.0, 0}, Case{10.0, 1e6}));
+
+// GroEL-GroES (1AON, ~59k atoms, ProtOr radii, FreeSASA's atoms): the same, at one size.
+TEST(RtSesLarge, GroEL_1AON_NoArtifacts) {
+  REQUIRE_CL_AND_GL();
+  const Structure s = load_structure(test::scenes_dir() + "/structures/1aon.pdb.gz");
+  const std::vector<uint8_t> mask = evaluate_selection(s, "not hetero and not hydrogen");
+  const AtomRadii radii = assign_protor_radii(s);
+  SceneGeometry g;
+  SesSurfacePrim surf;
+  for (size_t i = 0; i < s.atom_count(); ++i)
+    if (mask[i]) surf.atoms.push_back({s.position[i], radii.radius_A[i], Rgb(0.7f, 0.6f, 0.5f), int32_t(i)});
+  g.ses_surfaces.push_back(surf);
+  Scene sc;
+  sc.image.width = 200;
+  sc.image.height = 150;
+  sc.ao.method = AoMethod::None;
+  const Camera cam = make_camera(sc, g);
+  EmbreeDevice dev;
+  EmbreeScene es(dev, g);
+  ReferenceOptions ro;
+  ro.spp = 1;
+  ro.min_spp = 1;
+  ro.ao_rays_per_sample = 1;
+  const Frame ref = render_reference(es, cam, sc, ro);
+  gpu::RtStats st;
+  const Frame rt = backend().render(g, cam, sc, AoMethod::None, &st);
+  const validate::ImageMetrics m = validate::compare_frames(ref, rt);
+  ASSERT_TRUE(m.depth_p99_A && m.holes_px && m.speckles_px && m.nonfinite_px && m.coverage_iou);
+  std::printf("{\"test\":\"rt_ses_1aon\",\"atoms\":%zu,\"coverage_iou\":%.6f,\"depth_p99_A\":%.3g,\"depth_max_A\":%.3g,"
+              "\"holes_px\":%g,\"speckles_px\":%g,\"nonfinite_px\":%g,\"rt_ses_build_s\":%.3f}\n",
+              surf.atoms.size(), *m.coverage_iou, *m.depth_p99_A, *m.depth_max_A, *m.holes_px, *m.speckles_px,
+              *m.nonfinite_px, st.ses_build_s);
+  EXPECT_GT(m.compared_px, 10000u);
+  EXPECT_EQ(*m.nonfinite_px, 0);
+  EXPECT_EQ(*m.holes_px, 0);
+  EXPECT_EQ(*m.speckles_px, 0);
+  EXPECT_GE(*m.coverage_iou, 0.999);
+  EXPECT_LT(*m.depth_p99_A, 1e-3);
+}
 
 }  // namespace
 }  // namespace ocular
