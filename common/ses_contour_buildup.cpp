@@ -248,6 +248,7 @@ struct PointGrid {
   int64_t dim[3] = {1, 1, 1};
   std::vector<uint64_t> keys;
   std::vector<uint32_t> ids;
+  std::vector<Vec3d> pos;  // pos[k] = (*pts)[ids[k]]: contiguous for the distance test
   const std::vector<Vec3d>* pts = nullptr;
 
   int64_t coord(double v, int axis) const {
@@ -272,13 +273,15 @@ struct PointGrid {
     std::sort(e.begin(), e.end());
     keys.resize(e.size());
     ids.resize(e.size());
-    for (size_t i = 0; i < e.size(); ++i) { keys[i] = e[i].first; ids[i] = e[i].second; }
+    pos.resize(e.size());
+    for (size_t i = 0; i < e.size(); ++i) { keys[i] = e[i].first; ids[i] = e[i].second; pos[i] = p[e[i].second]; }
   }
-  // Candidates within `radius` of c (a superset; the caller tests the distance).
+  // The points within `radius` of c (and a few more within rounding), sorted by index.
   void query(const Vec3d& c, double radius, std::vector<uint32_t>& out) const {
     out.clear();
     if (keys.empty()) return;
     int64_t r = std::max<int64_t>(1, int64_t(std::ceil(radius / cell)));
+    const double r2 = radius * radius * (1 + 1e-12);  // a superset of the callers' exact tests
     int64_t cc[3] = {coord(c.x, 0), coord(c.y, 1), coord(c.z, 2)};
     int64_t lo_[3], hi_[3];
     for (int a = 0; a < 3; ++a) { lo_[a] = std::max<int64_t>(0, cc[a] - r); hi_[a] = std::min(dim[a] - 1, cc[a] + r); }
@@ -286,7 +289,8 @@ struct PointGrid {
       for (int64_t y = lo_[1]; y <= hi_[1]; ++y) {
         auto b = std::lower_bound(keys.begin(), keys.end(), key(lo_[0], y, z));
         auto e = std::upper_bound(b, keys.end(), key(hi_[0], y, z));
-        for (auto it = b; it != e; ++it) out.push_back(ids[size_t(it - keys.begin())]);
+        for (size_t k = size_t(b - keys.begin()), end = size_t(e - keys.begin()); k < end; ++k)
+          if (length2(pos[k] - c) < r2) out.push_back(ids[k]);
       }
     std::sort(out.begin(), out.end());
   }
@@ -346,7 +350,7 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
       const uint32_t i = uint32_t(ii);
       const Vec3d ci = centers[i];
       const double Ri = R[i];
-      grid.query(ci, 2 * r_max + 2 * p, nb);
+      grid.query(ci, Ri + r_max + p, nb);
       caps.clear();
       cap_atom.clear();
       cap_d.clear();
