@@ -3,7 +3,8 @@
 //  - "meta": the machine;
 //  - "ses": per structure (FreeSASA's atom set: no HETATM, no hydrogens; ProtOr radii;
 //    probe 1.4 A): atoms, exact area and volume, the reference's Contour-Buildup time
-//    (TBB, double; best of 3) and the area-from-patches time, the real-time OpenCL
+//    (TBB, double; best of 3) with its stages (the last run's) and the area-from-patches
+//    time, the real-time OpenCL
 //    Contour-Buildup per stage (PoCL here; best of 3 after a warm-up), PyMOL's SES mesh
 //    area and time at its default surface_quality 0 with the same radii, the speedup
 //    pymol_time / ref_cb_time (target >= 30), the OpenVDB level-set area at 0.5 A (up to
@@ -173,6 +174,8 @@ int main(int argc, char** argv) {
       j["saddles"] = area.saddle_patches;
       j["concave"] = area.concave_patches;
       j["ref_cb_s"] = cb_s;
+      j["ref_cb_stages_s"] = {{"grid", patches.timings.grid_s}, {"atoms", patches.timings.atoms_s},
+                              {"gather", patches.timings.gather_s}, {"overlaps_checks", patches.timings.overlaps_s}};
       j["ref_area_from_patches_s"] = area_s;
       j["rt_cb"] = rt_build(cb.get(), surf);
       const double target = a.c.size() >= 150000 ? 3.0 : a.c.size() >= 50000 ? 1.0 : a.c.size() >= 9000 ? 0.06 : kNaN;
@@ -209,6 +212,8 @@ int main(int argc, char** argv) {
         SesPatches patches;
         json j = {{"bench", "ses_scaling"}, {"structure", a.name}, {"atoms", n}};
         j["ref_cb_s"] = best_of(n > 50000 ? 1 : 3, [&] { patches = ses_contour_buildup(a.c, a.r, 1.4); });
+        j["ref_cb_stages_s"] = {{"grid", patches.timings.grid_s}, {"atoms", patches.timings.atoms_s},
+                                {"gather", patches.timings.gather_s}, {"overlaps_checks", patches.timings.overlaps_s}};
         j["ref_us_per_atom"] = j["ref_cb_s"].get<double>() / double(n) * 1e6;
         j["rt_cb"] = rt_build(cb.get(), surface_of(a, 1.4));
         emit(j);

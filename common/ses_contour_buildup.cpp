@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -335,8 +336,16 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
   if (n == 0) return out;
   std::vector<double> R(n);
   for (size_t i = 0; i < n; ++i) R[i] = radii[i] + p;
+  using Clock = std::chrono::steady_clock;
+  auto lap = [t = Clock::now()]() mutable {
+    const auto now = Clock::now();
+    const double s = std::chrono::duration<double>(now - t).count();
+    t = now;
+    return s;
+  };
   PointGrid grid;
   grid.build(centers, 2 * r_max + 2 * p);
+  out.timings.grid_s = lap();
   std::vector<AtomResult> per_atom(n);
 
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16), [&](const tbb::blocked_range<size_t>& range) {
@@ -467,6 +476,7 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
       }
     }
   });
+  out.timings.atoms_s = lap();
   out.cutting_begin.assign(n + 1, 0);
   for (size_t i = 0; i < n; ++i)
     out.cutting_begin[i + 1] = out.cutting_begin[i] + uint32_t(out.buried[i] ? 0 : per_atom[i].cutting.size());
@@ -480,6 +490,7 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
   for (const SesSaddle& s : out.saddles) out.spindle_saddles += s.ring_radius < p;
   for (const SesConcave& c : out.concave) out.cocircular_probes += c.atoms.size() > 3;
 
+  out.timings.gather_s = lap();
   // Probe-probe overlaps and the singularity checks.
   if (p > 0 && !out.concave.empty()) {
     std::vector<Vec3d> qc(out.concave.size());
@@ -601,11 +612,11 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
               double z = dot(x, s.axis);
               Vec3d pr = x - s.axis * z;
               double sr = length(pr);
+              double dist2 = z * z + (sr - s.ring_radius) * (sr - s.ring_radius);
+              if (!(dist2 < p * p * (1 - 1e-7))) continue;  // outside every probe on the ring: no angle needed
               double t = wrap_2pi(std::atan2(dot(pr, s.e2), dot(pr, s.e1)));
               double off = wrap_2pi(t - arc.first);
-              if (!(off > 1e-12 && off < arc.second - arc.first - 1e-12)) continue;
-              double dist2 = z * z + (sr - s.ring_radius) * (sr - s.ring_radius);
-              if (dist2 < p * p * (1 - 1e-7))
+              if (off > 1e-12 && off < arc.second - arc.first - 1e-12)
                 throw InputError("ses: singular SES not handled: the concave patch of the probe touching atoms " +
                                  atoms_text(P.atoms) + " is entered by the probe rolling over atoms " +
                                  std::to_string(s.i) + " and " + std::to_string(s.j));
@@ -615,6 +626,7 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
       }
     });
   }
+  out.timings.overlaps_s = lap();
   return out;
 }
 

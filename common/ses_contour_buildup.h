@@ -100,6 +100,12 @@ struct SesPatches {
   std::vector<uint32_t> cutting;
   std::vector<SesSaddle> saddles;         // circles with exposed arcs, sorted by (i, j)
   std::vector<SesConcave> concave;        // sorted by their atom triple
+  // Wall time per stage (s): neighbor grid; per atom (TBB): neighbors, caps, exposed arcs,
+  // saddles and fixed probes; gathering the per-atom results; probe-probe overlaps and the
+  // singularity checks.
+  struct Timings {
+    double grid_s = 0, atoms_s = 0, gather_s = 0, overlaps_s = 0;
+  } timings;
   size_t spindle_saddles = 0;             // saddles with rho < p
   size_t cocircular_probes = 0;           // fixed probes touching more than 3 atoms
 };
