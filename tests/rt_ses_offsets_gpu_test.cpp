@@ -30,6 +30,24 @@ gpu::RtBackend& backend() {
   return *b;
 }
 
+// Both backends at 200 x 150, 1 sample, no AO, camera framing the surface; rt against ref.
+validate::ImageMetrics rt_against_ref(const SceneGeometry& g, gpu::RtStats* st = nullptr) {
+  Scene sc;
+  sc.image.width = 200;
+  sc.image.height = 150;
+  sc.ao.method = AoMethod::None;
+  const Camera cam = make_camera(sc, g);
+  EmbreeDevice dev;
+  EmbreeScene es(dev, g);
+  ReferenceOptions ro;
+  ro.spp = 1;
+  ro.min_spp = 1;
+  ro.ao_rays_per_sample = 1;
+  const Frame ref = render_reference(es, cam, sc, ro);
+  const Frame rt = backend().render(g, cam, sc, AoMethod::None, st);
+  return validate::compare_frames(ref, rt);
+}
+
 struct Case {
   double probe;
   double offset;
@@ -48,20 +66,7 @@ TEST_P(RtSesOffsets, NoArtifactsFloatAgainstDouble) {
   for (size_t i = 0; i < s.atom_count(); ++i)
     surf.atoms.push_back({s.position[i] + off, s.vdw_radius_A[i], Rgb(0.7f, 0.6f, 0.5f), int32_t(i)});
   g.ses_surfaces.push_back(surf);
-  Scene sc;
-  sc.image.width = 200;
-  sc.image.height = 150;
-  sc.ao.method = AoMethod::None;
-  const Camera cam = make_camera(sc, g);
-  EmbreeDevice dev;
-  EmbreeScene es(dev, g);
-  ReferenceOptions ro;
-  ro.spp = 1;
-  ro.min_spp = 1;
-  ro.ao_rays_per_sample = 1;
-  const Frame ref = render_reference(es, cam, sc, ro);
-  const Frame rt = backend().render(g, cam, sc, AoMethod::None);
-  const validate::ImageMetrics m = validate::compare_frames(ref, rt);
+  const validate::ImageMetrics m = rt_against_ref(g);
   ASSERT_TRUE(m.depth_p99_A && m.holes_px && m.speckles_px && m.nonfinite_px && m.coverage_iou);
   std::printf("{\"test\":\"rt_ses_offsets\",\"probe_A\":%g,\"offset_A\":%g,\"coverage_iou\":%.6f,\"depth_p99_A\":%.3g,"
               "\"depth_max_A\":%.3g,\"normal_p99_deg\":%.3g,\"holes_px\":%g,\"speckles_px\":%g,\"nonfinite_px\":%g}\n",
@@ -90,21 +95,8 @@ TEST(RtSesLarge, GroEL_1AON_NoArtifacts) {
   for (size_t i = 0; i < s.atom_count(); ++i)
     if (mask[i]) surf.atoms.push_back({s.position[i], radii.radius_A[i], Rgb(0.7f, 0.6f, 0.5f), int32_t(i)});
   g.ses_surfaces.push_back(surf);
-  Scene sc;
-  sc.image.width = 200;
-  sc.image.height = 150;
-  sc.ao.method = AoMethod::None;
-  const Camera cam = make_camera(sc, g);
-  EmbreeDevice dev;
-  EmbreeScene es(dev, g);
-  ReferenceOptions ro;
-  ro.spp = 1;
-  ro.min_spp = 1;
-  ro.ao_rays_per_sample = 1;
-  const Frame ref = render_reference(es, cam, sc, ro);
   gpu::RtStats st;
-  const Frame rt = backend().render(g, cam, sc, AoMethod::None, &st);
-  const validate::ImageMetrics m = validate::compare_frames(ref, rt);
+  const validate::ImageMetrics m = rt_against_ref(g, &st);
   ASSERT_TRUE(m.depth_p99_A && m.holes_px && m.speckles_px && m.nonfinite_px && m.coverage_iou);
   std::printf("{\"test\":\"rt_ses_1aon\",\"atoms\":%zu,\"coverage_iou\":%.6f,\"depth_p99_A\":%.3g,\"depth_max_A\":%.3g,"
               "\"holes_px\":%g,\"speckles_px\":%g,\"nonfinite_px\":%g,\"rt_ses_build_s\":%.3f}\n",
