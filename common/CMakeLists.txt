@@ -17,6 +17,7 @@ add_library(ocular_common STATIC
   scene_json.cpp
   selection.cpp
   ses_area.cpp
+  cap_region.cpp
   ses_contour_buildup.cpp
   sphere_union_area.cpp
   structure_info.cpp

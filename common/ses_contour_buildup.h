@@ -7,7 +7,7 @@
 //     i, neighbor j covers the open cap {x : x.n_ij > a_ij}, a_ij = (R_i^2 + d^2 - R_j^2) /
 //     (2 R_i d). Circles inside another cap are dropped; a_ij <= -1: atom i is buried.
 //  2. The exposed arcs of each circle (outside every other cap) are found per circle from
-//     the crossing points with all other circles (exposed_region below). The exposed
+//     the crossing points with all other circles (exposed_region, common/cap_region.h). The exposed
 //     region of SAS sphere i, scaled by r_i / R_i, is the convex patch of atom i.
 //  3. Circle (i, j), i < j, is the path of the probe center rolling over i and j: ring
 //     center c_i + R_i a_ij n_ij, radius rho = R_i sqrt(1 - a_ij^2), axis n_ij. Its
@@ -51,29 +51,10 @@
 #include <utility>
 #include <vector>
 
+#include "common/cap_region.h"
 #include "common/vec3.h"
 
 namespace ocular {
-
-// Open cap {x : x.n > a} of the unit sphere, -1 < a < 1 (|n| = 1).
-struct SphereCap {
-  Vec3d n;
-  double a = 0;
-};
-
-// The unit sphere minus the union of open caps: its area, its moment integral of x dA
-// (the vector area, = 1/2 of the boundary integral of x cross dx) and, for each cap, the
-// exposed arcs of its circle as angle intervals [t1, t2] (t1 < t2 <= t1 + 2 pi, t2 may
-// exceed 2 pi) in the circle's frame x(t) = a n + sqrt(1 - a^2) (e1 cos t + e2 sin t),
-// e1 = cap_frame_e1(n), e2 = n x e1. Deterministic; circles that coincide (same n and a
-// to 1e-12) bound once (the lower position in the list).
-struct CapRegion {
-  double area = 0;
-  Vec3d moment;
-  std::vector<std::vector<std::pair<double, double>>> arcs;  // per cap
-};
-CapRegion exposed_region(const std::vector<SphereCap>& caps);
-Vec3d cap_frame_e1(const Vec3d& n);
 
 struct SesSaddle {
   uint32_t i = 0, j = 0;  // i < j

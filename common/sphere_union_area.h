@@ -2,7 +2,8 @@
 // surface that lies inside no other sphere (van der Waals surface with atomic radii,
 // solvent-accessible surface with radii + probe). Double precision throughout.
 //
-// Method (per sphere i, radius r, all geometry relative to its center c_i):
+// Method (per sphere i, radius r, all geometry relative to its center c_i; steps 3-4 are
+// common/cap_region.h, shared with the SES Contour-Buildup):
 //  1. Neighbors j with |c_j - c_i| < r + r_j come from a uniform grid (cell 2 r_max,
 //     O(n) for molecular inputs); spheres are processed in parallel (TBB).
 //  2. On the unit sphere, neighbor j covers the open cap {x : x.n_j > a_j}, with
