@@ -16,7 +16,6 @@
 
 #include "bench/bench_util.h"
 #include "common/protor_radii.h"
-#include "common/selection.h"
 #include "common/sphere_union_area.h"
 #include "common/structure_io.h"
 
@@ -71,15 +70,10 @@ int main(int argc, char** argv) {
   for (const std::string& path_in : structures) {
     const std::string path = resolve(path_in);
     Structure s = load_structure(path);
-    const std::vector<uint8_t> mask = evaluate_selection(s, "not hetero and not hydrogen");
-    const AtomRadii r = assign_protor_radii(s);
-    std::vector<Vec3d> c;
-    std::vector<double> rr;
-    for (size_t i = 0; i < s.atom_count(); ++i)
-      if (mask[i]) {
-        c.push_back(s.position[i]);
-        rr.push_back(r.radius_A[i] + 1.4);
-      }
+    const ProtorAtoms atoms = protor_atoms(s);
+    const std::vector<Vec3d>& c = atoms.centers;
+    std::vector<double> rr = atoms.radii_A;
+    for (double& x : rr) x += 1.4;
     double t_exact = kInf, area = 0;
     for (int k = 0; k < 3; ++k) {
       const auto t0 = Clock::now();

@@ -28,7 +28,6 @@
 #include "common/error.h"
 #include "common/protor_radii.h"
 #include "common/representation.h"
-#include "common/selection.h"
 #include "common/element_data.h"
 #include "common/ses_area.h"
 #include "common/ses_contour_buildup.h"
@@ -63,16 +62,12 @@ struct Atoms {
 
 Atoms load(const std::string& path) {
   Structure s = load_structure(path);
-  const std::vector<uint8_t> mask = evaluate_selection(s, "not hetero and not hydrogen");
-  const AtomRadii radii = assign_protor_radii(s);
+  ProtorAtoms pa = protor_atoms(s);
   Atoms a;
   a.name = path.substr(path.find_last_of('/') + 1);
-  for (size_t i = 0; i < s.atom_count(); ++i)
-    if (mask[i]) {
-      a.c.push_back(s.position[i]);
-      a.r.push_back(radii.radius_A[i]);
-      a.el.push_back(element_info(s.element[i]).symbol);
-    }
+  a.c = std::move(pa.centers);
+  a.r = std::move(pa.radii_A);
+  for (uint32_t i : pa.index) a.el.push_back(element_info(s.element[i]).symbol);
   return a;
 }
 

@@ -44,7 +44,7 @@ namespace ocular::cli {
 
 namespace {
 
-constexpr const char* kDefaultSelection = "not hetero and not hydrogen";
+constexpr const char* kDefaultSelection = kFreeSasaSelection;
 
 struct AreaArgs {
   std::string path;

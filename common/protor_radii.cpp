@@ -9,6 +9,7 @@
 
 #include "common/element_data.h"
 #include "common/error.h"
+#include "common/selection.h"
 
 namespace ocular {
 
@@ -234,6 +235,19 @@ AtomRadii assign_element_radii(const Structure& s) {
   // (element_data.h's 2.0 A stand-in) count as fallbacks.
   for (size_t i = 0; i < s.atom_count(); ++i)
     out.from_fallback[i] = std::string(element_info(s.element[i]).radius_source).rfind("fallback", 0) == 0;
+  return out;
+}
+
+ProtorAtoms protor_atoms(const Structure& s, const std::string& selection) {
+  const std::vector<uint8_t> mask = evaluate_selection(s, selection);
+  const AtomRadii radii = assign_protor_radii(s);
+  ProtorAtoms out;
+  for (size_t i = 0; i < s.atom_count(); ++i)
+    if (mask[i]) {
+      out.index.push_back(uint32_t(i));
+      out.centers.push_back(s.position[i]);
+      out.radii_A.push_back(radii.radius_A[i]);
+    }
   return out;
 }
 

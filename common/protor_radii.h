@@ -70,6 +70,18 @@ AtomRadii assign_table_radii(const Structure& s, const RadiiTable& table);
 // Element van der Waals radii (element_data.h, Bondi 1964 where tabulated).
 AtomRadii assign_element_radii(const Structure& s);
 
+// FreeSASA's default atom set: no HETATM records, no hydrogens (selection.h language).
+constexpr const char* kFreeSasaSelection = "not hetero and not hydrogen";
+
+// The atoms `selection` picks, with their ProtOr radii: the input of the area peers
+// (FreeSASA, PyMOL) and benchmarks, in the structure's atom order.
+struct ProtorAtoms {
+  std::vector<uint32_t> index;   // atom index in the structure
+  std::vector<Vec3d> centers;    // A
+  std::vector<double> radii_A;   // ProtOr (element radius where the table has none)
+};
+ProtorAtoms protor_atoms(const Structure& s, const std::string& selection = kFreeSasaSelection);
+
 // Element van der Waals radius as a double, rounded to the table's 0.01 A precision (the
 // table stores floats: 1.7f would otherwise enter the area as 1.70000005).
 double element_radius_A(int atomic_number);

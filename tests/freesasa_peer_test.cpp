@@ -15,7 +15,6 @@
 #include <string>
 
 #include "common/protor_radii.h"
-#include "common/selection.h"
 #include "common/sphere_union_area.h"
 #include "common/structure_io.h"
 #include "tests/test_paths.h"
@@ -50,16 +49,10 @@ struct Exact {
 
 Exact exact_sas(const std::string& pdb) {
   Structure s = load_structure(pdb);
-  std::vector<uint8_t> mask = evaluate_selection(s, "not hetero and not hydrogen");
-  AtomRadii r = assign_protor_radii(s);
-  std::vector<Vec3d> c;
-  std::vector<double> rr;
-  for (size_t i = 0; i < s.atom_count(); ++i)
-    if (mask[i]) {
-      c.push_back(s.position[i]);
-      rr.push_back(r.radius_A[i] + 1.4);
-    }
-  return {sphere_union_area(c, rr).total_A2, int(c.size())};
+  const ProtorAtoms a = protor_atoms(s);
+  std::vector<double> rr = a.radii_A;
+  for (double& x : rr) x += 1.4;
+  return {sphere_union_area(a.centers, rr).total_A2, int(a.centers.size())};
 }
 
 }  // namespace

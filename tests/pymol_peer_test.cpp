@@ -10,7 +10,6 @@
 
 #include "common/element_data.h"
 #include "common/protor_radii.h"
-#include "common/selection.h"
 #include "common/ses_area.h"
 #include "common/sphere_union_area.h"
 #include "common/structure_io.h"
@@ -38,17 +37,11 @@ TEST(PymolPeer, OneAtomIsItsSphere) {
 TEST(PymolPeer, CrambinSesAndVdwAreas) {
   if (validate::pymol_python().empty()) GTEST_SKIP() << "PyMOL is not installed";
   Structure s = load_structure(test::scenes_dir() + "/structures/1crn.pdb");
-  const std::vector<uint8_t> mask = evaluate_selection(s, "not hetero and not hydrogen");
-  const AtomRadii radii = assign_protor_radii(s);
-  std::vector<Vec3d> c;
-  std::vector<double> r;
+  const ProtorAtoms atoms = protor_atoms(s);
+  const std::vector<Vec3d>& c = atoms.centers;
+  const std::vector<double>& r = atoms.radii_A;
   std::vector<std::string> el;
-  for (size_t i = 0; i < s.atom_count(); ++i)
-    if (mask[i]) {
-      c.push_back(s.position[i]);
-      r.push_back(radii.radius_A[i]);
-      el.push_back(element_info(s.element[i]).symbol);
-    }
+  for (uint32_t i : atoms.index) el.push_back(element_info(s.element[i]).symbol);
   const validate::PymolSesResult pm = validate::pymol_ses_area(c, r, el, 1.4, 0);
   ASSERT_TRUE(pm.ok) << pm.note;
   const double ses = ses_area(c, r, 1.4).total_A2, vdw = sphere_union_area(c, r).total_A2;

@@ -13,7 +13,6 @@
 #include "common/camera.h"
 #include "common/protor_radii.h"
 #include "common/representation.h"
-#include "common/selection.h"
 #include "common/structure_io.h"
 #include "cpu_ref/embree_scene.h"
 #include "cpu_ref/reference_renderer.h"
@@ -88,12 +87,11 @@ INSTANTIATE_TEST_SUITE_P(ProbesAndOffsets, RtSesOffsets,
 TEST(RtSesLarge, GroEL_1AON_NoArtifacts) {
   REQUIRE_CL_AND_GL();
   const Structure s = load_structure(test::scenes_dir() + "/structures/1aon.pdb.gz");
-  const std::vector<uint8_t> mask = evaluate_selection(s, "not hetero and not hydrogen");
-  const AtomRadii radii = assign_protor_radii(s);
+  const ProtorAtoms atoms = protor_atoms(s);
   SceneGeometry g;
   SesSurfacePrim surf;
-  for (size_t i = 0; i < s.atom_count(); ++i)
-    if (mask[i]) surf.atoms.push_back({s.position[i], radii.radius_A[i], Rgb(0.7f, 0.6f, 0.5f), int32_t(i)});
+  for (size_t k = 0; k < atoms.centers.size(); ++k)
+    surf.atoms.push_back({atoms.centers[k], atoms.radii_A[k], Rgb(0.7f, 0.6f, 0.5f), int32_t(atoms.index[k])});
   g.ses_surfaces.push_back(surf);
   gpu::RtStats st;
   const validate::ImageMetrics m = rt_against_ref(g, &st);

@@ -12,7 +12,6 @@
 #include "common/camera.h"
 #include "common/protor_radii.h"
 #include "common/representation.h"
-#include "common/selection.h"
 #include "common/ses_area.h"
 #include "common/structure_io.h"
 #include "cpu_ref/embree_scene.h"
@@ -23,19 +22,15 @@ namespace {
 
 void check_large(const std::string& path) {
   Structure s = load_structure(path);
-  const std::vector<uint8_t> mask = evaluate_selection(s, "not hetero and not hydrogen");
-  const AtomRadii radii = assign_protor_radii(s);
-  std::vector<Vec3d> c;
-  std::vector<double> r;
+  const ProtorAtoms atoms = protor_atoms(s);
+  const std::vector<Vec3d>& c = atoms.centers;
+  const std::vector<double>& r = atoms.radii_A;
   SceneGeometry ses, vdw;
   SesSurfacePrim surf;
-  for (size_t i = 0; i < s.atom_count(); ++i)
-    if (mask[i]) {
-      c.push_back(s.position[i]);
-      r.push_back(radii.radius_A[i]);
-      surf.atoms.push_back({c.back(), r.back(), Rgb(0.7f, 0.7f, 0.7f), int32_t(i)});
-      vdw.spheres.push_back({c.back(), r.back(), Rgb(), int32_t(i)});
-    }
+  for (size_t k = 0; k < c.size(); ++k) {
+    surf.atoms.push_back({c[k], r[k], Rgb(0.7f, 0.7f, 0.7f), int32_t(k)});
+    vdw.spheres.push_back({c[k], r[k], Rgb(), int32_t(k)});
+  }
   ses.ses_surfaces.push_back(surf);
   const auto t0 = std::chrono::steady_clock::now();
   const SesArea a = ses_area(c, r, 1.4);
@@ -64,8 +59,8 @@ void check_large(const std::string& path) {
       const bool hit = es.intersect(ray, 0, HUGE_VAL, &h);
       bool hit_v = ev.intersect(ray, 0, HUGE_VAL, &hv);
       if (hit_v) {  // Embree's spheres are padded by 1e-6 relative: keep exact hits only
-        const Vec3d cc = s.position[size_t(hv.atom_id)];
-        const double rr = radii.radius_A[size_t(hv.atom_id)];
+        const Vec3d cc = c[size_t(hv.atom_id)];
+        const double rr = r[size_t(hv.atom_id)];
         const Vec3d f = ray.origin - cc;
         hit_v = length2(f - ray.dir * dot(f, ray.dir)) < rr * rr;
       }
