@@ -161,6 +161,16 @@ struct VdbRow {
   size_t triangles = 0;
   uint64_t vdb_bytes = 0, dense_bytes = 0;
   std::string error;
+  void put(json& j, bool with_area) const {
+    j["vdb_density_s"] = r6(density_s);
+    j["vdb_mesh_s"] = r6(mesh_s);
+    j["vdb_total_s"] = r6(density_s + mesh_s);
+    if (with_area) j["vdb_area_A2"] = area;
+    j["vdb_triangles"] = triangles;
+    j["vdb_bytes"] = vdb_bytes;
+    j["dense_bytes"] = dense_bytes;
+    if (!error.empty()) j["vdb_error"] = error;
+  }
 };
 
 VdbRow run_vdb(const GaussianSurfacePrim& p) {
@@ -184,6 +194,14 @@ struct RtRow {
   double density_s = kNaN, mc_s = kNaN, area = kNaN;
   size_t triangles = 0;
   std::string error;
+  void put(json& j, bool with_area) const {
+    j["rt_density_s"] = r6(density_s);
+    j["rt_mc_s"] = r6(mc_s);
+    j["rt_total_s"] = r6(density_s + mc_s);
+    if (with_area) j["rt_area_A2"] = area;
+    j["rt_triangles"] = triangles;
+    if (!error.empty()) j["rt_error"] = error;
+  }
 };
 
 RtRow run_rt(gpu::GaussianSurfaceMesher* mesher, const GaussianSurfacePrim& p) {
@@ -259,20 +277,8 @@ void bench_area(const Options& o, gpu::GaussianSurfaceMesher* mesher) {
         }
         const VdbRow v = run_vdb(p);
         const RtRow r = run_rt(mesher, p);
-        j["vdb_density_s"] = r6(v.density_s);
-        j["vdb_mesh_s"] = r6(v.mesh_s);
-        j["vdb_total_s"] = r6(v.density_s + v.mesh_s);
-        j["vdb_area_A2"] = v.area;
-        j["vdb_triangles"] = v.triangles;
-        j["vdb_bytes"] = v.vdb_bytes;
-        j["dense_bytes"] = v.dense_bytes;
-        if (!v.error.empty()) j["vdb_error"] = v.error;
-        j["rt_density_s"] = r6(r.density_s);
-        j["rt_mc_s"] = r6(r.mc_s);
-        j["rt_total_s"] = r6(r.density_s + r.mc_s);
-        j["rt_area_A2"] = r.area;
-        j["rt_triangles"] = r.triangles;
-        if (!r.error.empty()) j["rt_error"] = r.error;
+        v.put(j, true);
+        r.put(j, true);
         if (std::string(preset) == "sas_like") {
           j["exact_sas_A2"] = sas;
           j["exact_sas_s"] = r6(sas_s);
@@ -424,19 +430,9 @@ void bench_scaling(const Options& o, gpu::GaussianSurfaceMesher* mesher) {
     j["dims"] = dims_of(L);
     j["lattice"] = n;
     const RtRow r = run_rt(mesher, p);
-    j["rt_density_s"] = r6(r.density_s);
-    j["rt_mc_s"] = r6(r.mc_s);
-    j["rt_total_s"] = r6(r.density_s + r.mc_s);
-    j["rt_triangles"] = r.triangles;
-    if (!r.error.empty()) j["rt_error"] = r.error;
+    r.put(j, false);
     const VdbRow v = run_vdb(p);
-    j["vdb_density_s"] = r6(v.density_s);
-    j["vdb_mesh_s"] = r6(v.mesh_s);
-    j["vdb_total_s"] = r6(v.density_s + v.mesh_s);
-    j["vdb_triangles"] = v.triangles;
-    j["vdb_bytes"] = v.vdb_bytes;
-    j["dense_bytes"] = v.dense_bytes;
-    if (!v.error.empty()) j["vdb_error"] = v.error;
+    v.put(j, false);
     if (a.centers.size() >= 900000 && r.error.empty()) j["target_met"] = (r.density_s + r.mc_s) <= kScalingTargetS;
     j["loadavg_1m"] = loadavg_1m();
     emit(j);
