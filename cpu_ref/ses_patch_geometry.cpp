@@ -75,10 +75,22 @@ SesPatchGeometry::SesPatchGeometry(const SesSurfacePrim& surface, const Vec3d& s
         ++counts_.saddle;
       }
     }
+    // Per concave patch, once: the contact directions (coloring) and the polygon's edge
+    // planes (the inside test), so that the per-ray tests only take dot products.
+    concave_begin_.push_back(0);
     for (size_t c = 0; c < patches_.concave.size(); ++c) {
       kinds_.push_back(Kind::Concave);
       index_.push_back(uint32_t(c));
       ++counts_.concave;
+      const SesConcave& cc = patches_.concave[c];
+      const size_t m = cc.atoms.size();
+      for (size_t k = 0; k < m; ++k) {
+        const Vec3d da = centers_[cc.atoms[k]] - cc.center, db = centers_[cc.atoms[(k + 1) % m]] - cc.center;
+        const Vec3d en = cross(da, db);
+        concave_edges_.push_back({en, length(en)});
+        concave_dirs_.push_back(normalize(da));
+      }
+      concave_begin_.push_back(uint32_t(concave_edges_.size()));
     }
   }
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -178,14 +190,12 @@ bool SesPatchGeometry::hit_saddle(uint32_t a, const Vec3d& org, const Vec3d& dir
   return false;
 }
 
-bool SesPatchGeometry::on_concave(const SesConcave& cc, const Vec3d& x) const {
+bool SesPatchGeometry::on_concave(uint32_t ci, const Vec3d& x) const {
+  const SesConcave& cc = patches_.concave[ci];
   const Vec3d v = x - cc.center;
-  const size_t m = cc.atoms.size();
-  for (size_t k = 0; k < m; ++k) {
-    const Vec3d da = centers_[cc.atoms[k]] - cc.center, db = centers_[cc.atoms[(k + 1) % m]] - cc.center;
-    const Vec3d en = cross(da, db);
-    if (dot(v, en) < -1e-12 * length(v) * length(en)) return false;
-  }
+  const double lv = length(v);
+  for (uint32_t k = concave_begin_[ci]; k < concave_begin_[ci + 1]; ++k)
+    if (dot(v, concave_edges_[k].n) < -1e-12 * lv * concave_edges_[k].length) return false;
   const double p2 = patches_.probe_A * patches_.probe_A;
   for (uint32_t o : cc.overlaps)
     if (length2(x - patches_.concave[o].center) < p2 * (1 - 1e-12)) return false;
@@ -201,15 +211,15 @@ bool SesPatchGeometry::hit_concave(uint32_t ci, const Vec3d& org, const Vec3d& d
     double t;
     if (!intersect_sphere(org, dir, cc.center, p, lo, tmax, &t)) return false;
     const Vec3d x = org + dir * t;
-    if (on_concave(cc, x)) {
+    if (on_concave(ci, x)) {
       hit->t = t;
       hit->normal = (cc.center - x) / p;
       const Vec3d v = x - cc.center;
       uint32_t best = cc.atoms[0];
       double best_c = -2;
-      for (uint32_t a : cc.atoms) {
-        double cs = dot(v, normalize(centers_[a] - cc.center));
-        if (cs > best_c) { best_c = cs; best = a; }
+      for (size_t k = 0; k < cc.atoms.size(); ++k) {
+        double cs = dot(v, concave_dirs_[concave_begin_[ci] + k]);
+        if (cs > best_c) { best_c = cs; best = cc.atoms[k]; }
       }
       hit->color = colors_[best];
       hit->atom_id = atom_ids_[best];

@@ -60,7 +60,7 @@ class SesPatchGeometry {
   bool hit_convex(uint32_t k, const Vec3d& org, const Vec3d& dir, double tmin, double tmax, SesPatchHit* hit) const;
   bool hit_saddle(uint32_t s, const Vec3d& org, const Vec3d& dir, double tmin, double tmax, SesPatchHit* hit) const;
   bool hit_concave(uint32_t c, const Vec3d& org, const Vec3d& dir, double tmin, double tmax, SesPatchHit* hit) const;
-  bool on_concave(const SesConcave& c, const Vec3d& x) const;
+  bool on_concave(uint32_t ci, const Vec3d& x) const;
 
   struct SaddleArc { uint32_t saddle; double t1, t2; };
   std::vector<Kind> kinds_;
@@ -72,6 +72,10 @@ class SesPatchGeometry {
   SesPatches patches_;                // centers shifted to the local frame
   std::vector<SaddleArc> saddle_arcs_;  // one primitive per exposed ring arc
   std::vector<Bounds3d> saddle_bounds_;
+  struct EdgePlane { Vec3d n; double length; };  // cross(d_k, d_k+1) of a contact polygon
+  std::vector<uint32_t> concave_begin_;         // per concave patch: its edges / contacts
+  std::vector<EdgePlane> concave_edges_;
+  std::vector<Vec3d> concave_dirs_;             // unit contact directions, same order
   SesPatchCounts counts_;
   double build_seconds_ = 0;
 };
