@@ -1,4 +1,4 @@
-// ocular_ao_volume_bench: the OpenCL AO density volume (gpu/ao_volume_builder.h) on real
+// ocular_ao_volume_bench: the OpenCL AO density volume (gpu/compute/ao_volume_builder.h) on real
 // structures and on tiled copies of 1AF6 up to ~1M atoms, to show its cost per atom.
 //
 // stdout: one JSON object per line; stderr: human notes. Lines:
@@ -27,12 +27,12 @@
 #include <vector>
 
 #include "bench/bench_util.h"
-#include "common/default_scene.h"
-#include "common/error.h"
-#include "common/representation.h"
-#include "common/structure_io.h"
-#include "gpu/ao_volume_builder.h"
-#include "gpu/cl_context.h"
+#include "common/scene/default_scene.h"
+#include "common/base/error.h"
+#include "common/scene/representation.h"
+#include "common/chem/structure_io.h"
+#include "gpu/compute/ao_volume_builder.h"
+#include "gpu/compute/cl_context.h"
 
 #ifndef OCULAR_SOURCE_DIR
 #define OCULAR_SOURCE_DIR "."

@@ -1,5 +1,5 @@
 // `ocular_area_bench [--quick] [--structure PATH]...`: the exact solvent-accessible surface
-// area (common/sphere_union_area.h) against FreeSASA's Lee–Richards in the same run, on
+// area (cpu_ref/exact/sphere_union_area.h) against FreeSASA's Lee–Richards in the same run, on
 // the same atoms (FreeSASA's defaults: no HETATM, no hydrogens) with the same radii
 // (ProtOr) and probe (1.4 A): time and area. JSON lines on stdout, one per structure,
 // plus a "meta" line. Target (issue 5): for a ~10k-atom protein the exact SAS takes no
@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "bench/bench_util.h"
-#include "common/protor_radii.h"
-#include "common/sphere_union_area.h"
-#include "common/structure_io.h"
+#include "common/chem/protor_radii.h"
+#include "cpu_ref/exact/sphere_union_area.h"
+#include "common/chem/structure_io.h"
 
 using namespace ocular;
 using namespace ocular::bench;

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cpu_ref/ao_estimator.h"
+#include "cpu_ref/render/ao_estimator.h"
 
 namespace ocular::bench {
 

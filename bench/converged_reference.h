@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "bench/bench_util.h"
-#include "common/camera.h"
-#include "cpu_ref/embree_scene.h"
+#include "common/render/camera.h"
+#include "cpu_ref/render/embree_scene.h"
 
 namespace ocular::bench {
 

@@ -14,7 +14,7 @@
 //   quicksurf  alpha_i = vdW radius r_i
 //   sas_like   alpha_i = (r_i + 1.4) / sqrt(2 ln 2): one atom's isosurface is its SAS sphere
 // (radius alpha sqrt(-2 ln I) = r_i + 1.4); the exact SAS of the same atoms (Bondi radii +
-// 1.4 A, common/sphere_union_area.h) is the area it is compared with.
+// 1.4 A, cpu_ref/exact/sphere_union_area.h) is the area it is compared with.
 // Spacings run from coarse to fine (2, 1, 0.5, 0.25 A); a finer row is skipped when the
 // previous one's time x 8 (cost ~ H^-3) exceeds the row budget (--row-budget, 20 s; 6 s
 // with --quick).
@@ -37,21 +37,22 @@
 #include <vector>
 
 #include "bench_util.h"
-#include "common/default_scene.h"
-#include "common/error.h"
-#include "common/gaussian_surface.h"
-#include "common/representation.h"
-#include "common/sphere_union_area.h"
-#include "common/structure_io.h"
-#include "common/triangle_mesh.h"
-#include "cpu_ref/embree_scene.h"
-#include "cpu_ref/reference_renderer.h"
-#include "cpu_ref/vdb_density.h"
-#include "gpu/cl_context.h"
-#include "gpu/egl_context.h"
-#include "gpu/gaussian_surface_mesher.h"
+#include "common/scene/default_scene.h"
+#include "common/base/error.h"
+#include "common/scene/gaussian_surface.h"
+#include "common/scene/representation.h"
+#include "common/render/framing.h"
+#include "cpu_ref/exact/sphere_union_area.h"
+#include "common/chem/structure_io.h"
+#include "common/base/triangle_mesh.h"
+#include "cpu_ref/render/embree_scene.h"
+#include "cpu_ref/render/reference_renderer.h"
+#include "cpu_ref/grids/vdb_density.h"
+#include "gpu/compute/cl_context.h"
+#include "gpu/raster/egl_context.h"
+#include "gpu/compute/gaussian_surface_mesher.h"
 #include "gpu/rt_backend.h"
-#include "validate/image_metrics.h"
+#include "validate/metrics/image_metrics.h"
 
 #ifndef OCULAR_SOURCE_DIR
 #define OCULAR_SOURCE_DIR "."

@@ -41,12 +41,13 @@
 #include "bench/converged_reference.h"
 #include "bench/render_bench_options.h"
 #include "bench/tachyon_compare.h"
-#include "common/camera.h"
-#include "common/default_scene.h"
-#include "common/representation.h"
-#include "common/scene.h"
-#include "cpu_ref/embree_scene.h"
-#include "cpu_ref/reference_renderer.h"
+#include "common/render/camera.h"
+#include "common/scene/default_scene.h"
+#include "common/scene/representation.h"
+#include "common/render/framing.h"
+#include "common/scene/scene.h"
+#include "cpu_ref/render/embree_scene.h"
+#include "cpu_ref/render/reference_renderer.h"
 
 using namespace ocular;
 using namespace ocular::bench;

@@ -14,9 +14,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/default_scene.h"
-#include "common/representation.h"
-#include "gpu/egl_context.h"
+#include "common/scene/default_scene.h"
+#include "common/scene/representation.h"
+#include "common/render/framing.h"
+#include "gpu/raster/egl_context.h"
 #include "gpu/rt_backend.h"
 
 namespace {

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/default_scene.h"
-#include "common/representation.h"
-#include "common/sampler.h"
-#include "cpu_ref/hemisphere_sampling.h"
+#include "common/scene/default_scene.h"
+#include "common/scene/representation.h"
+#include "common/render/framing.h"
+#include "common/render/sampler.h"
+#include "cpu_ref/render/hemisphere_sampling.h"
 
 namespace ocular::bench {
 

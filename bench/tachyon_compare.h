@@ -9,9 +9,9 @@
 #include "bench/converged_reference.h"
 #include "bench/render_bench_options.h"
 #include "bench/tachyon_scene.h"
-#include "common/camera.h"
-#include "common/geometry.h"
-#include "cpu_ref/embree_scene.h"
+#include "common/render/camera.h"
+#include "common/scene/geometry.h"
+#include "cpu_ref/render/embree_scene.h"
 
 namespace ocular::bench {
 

@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/geometry.h"
+#include "common/render/camera.h"
+#include "common/scene/geometry.h"
 
 namespace ocular::bench {
 

@@ -11,4 +11,5 @@ add_executable(ocular
   progress_bar.h
 )
 target_include_directories(ocular PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(ocular PRIVATE ocular_validate ocular_cpu_ref ocular_gpu ocular_common CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ocular PRIVATE ocular_validate ocular_areas ocular_report ocular_metrics ocular_ref ocular_rt
+                      CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -5,18 +5,18 @@
 //
 // Exact area of the van der Waals surface (union of atom spheres) or of the
 // solvent-accessible surface (spheres of radius + probe), per atom and in total
-// (common/sphere_union_area.h). Defaults follow FreeSASA's so that the numbers compare
+// (cpu_ref/exact/sphere_union_area.h). Defaults follow FreeSASA's so that the numbers compare
 // with it on the same atoms: SAS with a 1.4 A probe, ProtOr radii, and the atoms
 // FreeSASA reads by default: no HETATM records (ligands, waters) and no hydrogens
 // (selection "not hetero and not hydrogen"). Every parameter that defines the area is
 // printed. Nothing is written to files.
 //
 // `--surface gaussian`: the mesh area of the Gaussian density surface
-// (common/gaussian_surface.h; alpha = radius scale x radius, default radii bondi as in
+// (common/scene/gaussian_surface.h; alpha = radius scale x radius, default radii bondi as in
 // `ocular render --repr gaussian`), from OpenVDB's volumeToMesh on the reference's sparse
 // density grid (`vdb`, CPU), from the real-time backend's OpenCL marching cubes (`rt`), or
 // both; no exact area exists for it. `--export-mesh` writes the first mesh as PLY or OBJ.
-// `--surface ses`: the analytic Solvent Excluded Surface (common/ses_area.h): exact area
+// `--surface ses`: the analytic Solvent Excluded Surface (cpu_ref/exact/ses_area.h): exact area
 // (total and per atom) and enclosed volume from the Contour-Buildup patches.
 #include <chrono>
 #include <cmath>
@@ -28,17 +28,17 @@
 
 #include "cli/cli_util.h"
 #include "cli/commands.h"
-#include "common/error.h"
-#include "common/gaussian_surface.h"
-#include "common/mesh_io.h"
-#include "common/protor_radii.h"
-#include "common/triangle_mesh.h"
-#include "cpu_ref/vdb_density.h"
-#include "gpu/gaussian_surface_mesher.h"
-#include "common/selection.h"
-#include "common/ses_area.h"
-#include "common/sphere_union_area.h"
-#include "common/structure_io.h"
+#include "common/base/error.h"
+#include "common/scene/gaussian_surface.h"
+#include "common/base/mesh_io.h"
+#include "common/chem/protor_radii.h"
+#include "common/base/triangle_mesh.h"
+#include "cpu_ref/grids/vdb_density.h"
+#include "gpu/compute/gaussian_surface_mesher.h"
+#include "common/chem/selection.h"
+#include "cpu_ref/exact/ses_area.h"
+#include "cpu_ref/exact/sphere_union_area.h"
+#include "common/chem/structure_io.h"
 
 namespace ocular::cli {
 

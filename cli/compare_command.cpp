@@ -9,12 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "common/image_io.h"
-#include "validate/flip.h"
-#include "validate/image_metrics.h"
-#include "validate/metrics_json.h"
+#include "common/base/atomic_file.h"
+#include "common/base/error.h"
+#include "common/render/image_io.h"
+#include "validate/metrics/flip.h"
+#include "validate/metrics/image_metrics.h"
+#include "validate/report/metrics_json.h"
 
 namespace ocular::cli {
 

@@ -4,9 +4,9 @@
 #include <string>
 
 #include "cli/commands.h"
-#include "common/bonds.h"
-#include "common/structure_info.h"
-#include "common/structure_io.h"
+#include "common/chem/bonds.h"
+#include "common/chem/structure_info.h"
+#include "common/chem/structure_io.h"
 
 namespace ocular::cli {
 

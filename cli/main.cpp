@@ -6,7 +6,7 @@
 #include <exception>
 
 #include "cli/commands.h"
-#include "common/error.h"
+#include "common/base/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Ocular: molecular rendering with a ground-truth reference and measured approximations", "ocular"};

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <string>
 
-#include "common/interrupter.h"
+#include "common/base/interrupter.h"
 
 namespace ocular {
 

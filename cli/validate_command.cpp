@@ -20,11 +20,11 @@
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
-#include "common/atomic_file.h"
-#include "common/default_scene.h"
-#include "common/error.h"
-#include "common/scene_json.h"
-#include "validate/html_report.h"
+#include "common/base/atomic_file.h"
+#include "common/scene/default_scene.h"
+#include "common/base/error.h"
+#include "common/scene/scene_json.h"
+#include "validate/report/html_report.h"
 #include "validate/scene_validation.h"
 
 namespace ocular::cli {

@@ -1,25 +1,13 @@
 # The real-time backend ("rt"): OpenCL compute + OpenGL 4.5 through EGL.
+#   layout/   device data layouts shared by the host code, the kernels and the shaders
+#   compute/  OpenCL host code, kernels/ beside it (AO volume, Gaussian density and
+#             marching cubes, SES Contour-Buildup)
+#   raster/   EGL context and the GL passes, shaders/ beside them
+#   rt_backend.h: the one door (ocular::rt::Backend) the rest of Ocular uses
 find_package(OpenCL REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-
-# Kernels and shaders are source files, embedded at build time with their #include
-# lines resolved (cmake/embed_sources.cmake); looked up by their path under kernels/
-# or shaders/.
-file(GLOB OCULAR_CL_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/kernels
-     ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cl)
-file(GLOB OCULAR_GLSL_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/shaders
-     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
-set(_cl_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_kernels.cpp)
-set(_glsl_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
-ocular_embed_sources(${_cl_gen} ocular::gpu kernel_source ${CMAKE_CURRENT_SOURCE_DIR}/kernels ${OCULAR_CL_FILES})
-ocular_embed_sources(${_glsl_gen} ocular::gpu shader_source ${CMAKE_CURRENT_SOURCE_DIR}/shaders ${OCULAR_GLSL_FILES})
-
-# Source lists: the OpenCL side and the OpenGL side each keep their own.
-include(${CMAKE_CURRENT_SOURCE_DIR}/cl_sources.cmake)   # sets OCULAR_GPU_CL_SOURCES
-include(${CMAKE_CURRENT_SOURCE_DIR}/gl_sources.cmake)   # sets OCULAR_GPU_GL_SOURCES
-
-add_library(ocular_gpu STATIC rt_backend.cpp ${OCULAR_GPU_CL_SOURCES} ${OCULAR_GPU_GL_SOURCES} ${_cl_gen} ${_glsl_gen})
-target_include_directories(ocular_gpu PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(ocular_gpu PUBLIC CL_TARGET_OPENCL_VERSION=120 CL_HPP_TARGET_OPENCL_VERSION=120
-                                             CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
-target_link_libraries(ocular_gpu PUBLIC ocular_common OpenCL::OpenCL OpenGL::OpenGL OpenGL::EGL)
+add_subdirectory(layout)
+add_subdirectory(compute)
+add_subdirectory(raster)
+add_library(ocular_rt STATIC rt_backend.cpp)
+target_link_libraries(ocular_rt PUBLIC ocular_rt_raster ocular_rt_compute)

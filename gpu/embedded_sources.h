@@ -1,6 +1,6 @@
 // Kernel (.cl) and shader (.glsl) sources embedded at build time, with their
 // #include "..." lines resolved (cmake/embed_sources.cmake). Names are paths relative
-// to gpu/kernels/ and gpu/shaders/, e.g. kernel_source("ao_volume.cl").
+// to gpu/compute/kernels/ and gpu/raster/shaders/, e.g. kernel_source("ao_volume.cl").
 #pragma once
 #include <string>
 #include <vector>

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <optional>
 
-#include "common/error.h"
-#include "gpu/ao_volume_builder.h"
-#include "gpu/cl_context.h"
-#include "gpu/gaussian_surface_mesher.h"
-#include "gpu/rt_mesh_pass.h"
-#include "gpu/rt_view.h"
-#include "gpu/ses_contour_buildup_cl.h"
+#include "common/base/error.h"
+#include "gpu/compute/ao_volume_builder.h"
+#include "gpu/compute/cl_context.h"
+#include "gpu/compute/gaussian_surface_mesher.h"
+#include "gpu/raster/rt_mesh_pass.h"
+#include "gpu/raster/rt_view.h"
+#include "gpu/compute/ses_contour_buildup_cl.h"
 
 namespace ocular::gpu {
 

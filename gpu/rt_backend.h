@@ -3,11 +3,11 @@
 #pragma once
 #include <memory>
 
-#include "common/camera.h"
-#include "common/frame.h"
-#include "common/geometry.h"
-#include "common/scene.h"
-#include "gpu/rt_renderer.h"
+#include "common/render/camera.h"
+#include "common/render/frame.h"
+#include "common/scene/geometry.h"
+#include "common/scene/scene.h"
+#include "gpu/raster/rt_renderer.h"
 
 namespace ocular::gpu {
 

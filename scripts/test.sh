@@ -13,7 +13,10 @@ OCULAR_REQUIRE_GPU=1 ctest --test-dir build --output-on-failure -j"$jobs"
 if [ "${OCULAR_SKIP_SANITIZER:-0}" != "1" ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOCULAR_SANITIZE=ON -DOCULAR_BUILD_BENCH=OFF
   # Only what the fast tests need (the gpu tests run above, against PoCL and llvmpipe).
-  fast_tests=$(ls tests/*_test.cpp | sed 's|tests/||; s|\.cpp$||' | grep -v '_gpu_test$')
+  # One executable per room and label (tests/CMakeLists.txt): <room>_fast_tests.
+  fast_tests=$(for f in tests/*/*_test.cpp; do
+                 case "$f" in *_gpu_test.cpp|*_slow_test.cpp) ;; *) r=${f#tests/}; echo "${r%%/*}_fast_tests" ;; esac
+               done | sort -u)
   cmake --build build-asan -j"$jobs" --target ocular $fast_tests
   # Embree and TBB are not instrumented; leak checks would report their allocators.
   ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \

@@ -1,23 +1,16 @@
-# Validation harness (ocular validate / compare): image metrics between two Frames, the
-# scene-by-scene comparison of the backends, and the JSON/HTML reports.
-# Scripts run in external peers (validate/scripts/), embedded like the kernels.
-set(_scripts_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_scripts.cpp)
-ocular_embed_sources(${_scripts_gen} ocular::validate script_source ${CMAKE_CURRENT_SOURCE_DIR}/scripts pymol_ses.py)
-add_library(ocular_validate STATIC
-  ${_scripts_gen}
-  aov_images.cpp
-  expectations.cpp
-  flip.cpp
-  html_report.cpp
-  image_metrics.cpp
-  metrics_json.cpp
-  png_data_uri.cpp
-  pymol_peer.cpp
-  reference_cache.cpp
-  scene_validation.cpp
-  surface_areas.cpp
-)
-target_include_directories(ocular_validate PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ocular_validate
-  PUBLIC ocular_cpu_ref ocular_gpu ocular_common nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::OIIO)
+# Validation harness:
+#   metrics/  image metrics between two Frames (coverage, depth, normals, AO, PSNR, SSIM, FLIP)
+#   report/   report.json, index.html and the AOV images in it
+#   areas/    every surface measured by every method (exact, level set, mesh, FreeSASA, PyMOL)
+#   scene_validation: both backends per scene against the scene's expected bounds (needs rt)
+add_subdirectory(metrics)
+add_subdirectory(report)
+add_subdirectory(areas)
+if(OCULAR_WITH_RT)
+  add_library(ocular_validate STATIC
+    reference_cache.cpp
+    scene_validation.cpp
+  )
+  target_link_libraries(ocular_validate
+    PUBLIC ocular_areas ocular_report ocular_metrics ocular_ref ocular_rt nlohmann_json::nlohmann_json)
+endif()

@@ -6,10 +6,10 @@
 #include <fstream>
 #include <iterator>
 
-#include "common/atomic_file.h"
-#include "common/error.h"
-#include "common/image_io.h"
-#include "common/scene_json.h"
+#include "common/base/atomic_file.h"
+#include "common/base/error.h"
+#include "common/render/image_io.h"
+#include "common/scene/scene_json.h"
 
 namespace ocular::validate {
 

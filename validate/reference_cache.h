@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/frame.h"
-#include "common/scene.h"
+#include "common/render/frame.h"
+#include "common/scene/scene.h"
 
 namespace ocular::validate {
 

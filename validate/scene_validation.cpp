@@ -5,19 +5,20 @@
 #include <cmath>
 #include <limits>
 
-#include "common/error.h"
-#include "common/representation.h"
-#include "common/scene_json.h"
-#include "cpu_ref/embree_scene.h"
-#include "cpu_ref/reference_renderer.h"
-#include "validate/aov_images.h"
-#include "validate/expectations.h"
-#include "validate/flip.h"
-#include "validate/image_metrics.h"
-#include "validate/metrics_json.h"
-#include "validate/png_data_uri.h"
+#include "common/base/error.h"
+#include "common/scene/representation.h"
+#include "common/render/framing.h"
+#include "common/scene/scene_json.h"
+#include "cpu_ref/render/embree_scene.h"
+#include "cpu_ref/render/reference_renderer.h"
+#include "validate/report/aov_images.h"
+#include "validate/metrics/expectations.h"
+#include "validate/metrics/flip.h"
+#include "validate/metrics/image_metrics.h"
+#include "validate/report/metrics_json.h"
+#include "validate/report/png_data_uri.h"
 #include "validate/reference_cache.h"
-#include "gpu/gaussian_surface_mesher.h"
+#include "gpu/compute/gaussian_surface_mesher.h"
 
 namespace ocular::validate {
 

@@ -1,7 +1,7 @@
 // One scene through the validation harness (`ocular validate`): the reference render
 // converged to the scene's target AO error (or its sample budget), one real-time render
 // per AO method the scene lists, the metrics of each against the reference
-// (validate/image_metrics.h, ꟻLIP, timings), the scene's "expect" bounds checked, and
+// (validate/metrics/image_metrics.h, ꟻLIP, timings), the scene's "expect" bounds checked, and
 // the pictures for the HTML page. The report.json entry it returns is the contract of
 // docs/report-format.md.
 #pragma once
@@ -12,11 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/interrupter.h"
-#include "common/scene.h"
+#include "common/base/interrupter.h"
+#include "common/scene/scene.h"
 #include "gpu/rt_backend.h"
-#include "validate/html_report.h"
-#include "validate/surface_areas.h"
+#include "validate/report/html_report.h"
+#include "validate/areas/surface_areas.h"
 
 namespace ocular::validate {
 
@@ -35,7 +35,7 @@ struct ValidationOptions {
   std::vector<AoMethod> only_methods;     // non-empty: only these of the scene's methods
   Fault fault = Fault::None;
   std::string reference_cache_dir;        // non-empty: validate/reference_cache.h
-  bool areas = true;                      // the report's "areas" section (validate/surface_areas.h)
+  bool areas = true;                      // the report's "areas" section (validate/areas/surface_areas.h)
   AreaOptions area_options;
   Interrupter* interrupter = nullptr;     // reference progress
 };

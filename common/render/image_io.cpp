@@ -1,0 +1,257 @@
+// EXR and PNG output of Frames through OpenImageIO, written atomically (see image_io.h
+// and docs/aovs.md), and EXR input back into a Frame.
+#include "common/render/image_io.h"
+
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "common/base/atomic_file.h"
+#include "common/base/color.h"
+#include "common/base/error.h"
+
+namespace ocular {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int ROWS_PER_CHUNK = 16;         // one OpenEXR ZIP block
+constexpr int32_t MAX_EXACT_ID = 1 << 24;  // float represents every integer below
+
+// ---- checks done before anything touches the disk --------------------------------
+
+bool valid_metadata_key(const std::string& key) {
+  size_t colon = key.find(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == key.size()) return false;
+  std::string ns = key.substr(0, colon);
+  return ns != "oiio" && ns != "openexr";
+}
+
+void check_frame(const Frame& f, const std::string& path) {
+  auto bad = [&](const std::string& msg) { throw InputError(path + ": inconsistent Frame: " + msg); };
+  if (f.width <= 0 || f.height <= 0)
+    bad("size " + std::to_string(f.width) + "x" + std::to_string(f.height) + " is empty");
+  const size_t n = f.pixel_count();
+  auto check = [&](const char* name, size_t size, size_t per_pixel, bool optional) {
+    if ((optional && size == 0) || size == per_pixel * n) return;
+    bad(std::string(name) + " has " + std::to_string(size) + " values, expected " +
+        (optional ? "0 or " : "") + std::to_string(per_pixel * n) + " for " + std::to_string(f.width) + "x" +
+        std::to_string(f.height));
+  };
+  check("rgba", f.rgba.size(), 4, false);
+  check("z", f.z.size(), 1, true);
+  check("normal", f.normal.size(), 3, true);
+  check("ao", f.ao.size(), 1, true);
+  check("ao_stderr", f.ao_stderr.size(), 1, true);
+  check("albedo", f.albedo.size(), 3, true);
+  check("atom_id", f.atom_id.size(), 1, true);
+  for (int32_t id : f.atom_id)
+    if (id < -1 || id >= MAX_EXACT_ID)
+      bad("atom_id " + std::to_string(id) + " is outside -1..2^24-1 (not exact as a float channel)");
+  for (const auto& kv : f.metadata)
+    if (!valid_metadata_key(kv.first))
+      bad("metadata key \"" + kv.first + "\" must look like \"namespace:name\" (not oiio: or openexr:)");
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+void check_output_path(const std::string& path, const char* ext) {
+  if (lower_extension(path) != ext) throw InputError(path + ": expected a file name ending in " + ext);
+  fs::path parent = fs::path(path).parent_path();
+  if (parent.empty()) parent = ".";
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec))
+    throw InputError(path + ": output folder \"" + parent.string() + "\" does not exist");
+}
+
+// ---- atomic write ----------------------------------------------------------------
+
+// fill(y0, y1, buffer) writes rows [y0, y1) as interleaved channels of type T.
+template <typename T, typename Fill>
+void write_atomic(const std::string& path, const char* format, const OIIO::ImageSpec& spec, Fill fill) {
+  AtomicFile file(path);
+  auto out = OIIO::ImageOutput::create(format);
+  if (!out) throw DeviceError(path + ": OpenImageIO has no " + format + " writer: " + OIIO::geterror());
+  if (!out->open(file.temp_path(), spec))
+    throw DeviceError(path + ": cannot write " + file.temp_path() + ": " + out->geterror());
+  std::vector<T> rows;
+  for (int y0 = 0; y0 < spec.height; y0 += ROWS_PER_CHUNK) {
+    const int y1 = std::min(y0 + ROWS_PER_CHUNK, spec.height);
+    rows.assign(size_t(y1 - y0) * size_t(spec.width) * size_t(spec.nchannels), T(0));
+    fill(y0, y1, rows.data());
+    if (!out->write_scanlines(y0, y1, 0, spec.format, rows.data())) {
+      std::string err = out->geterror();
+      out->close();
+      throw DeviceError(path + ": cannot write " + file.temp_path() + ": " + err);
+    }
+  }
+  if (!out->close()) throw DeviceError(path + ": cannot write " + file.temp_path() + ": " + out->geterror());
+  out.reset();
+  file.commit();
+}
+
+// One channel of the EXR: where its values come from.
+struct ChannelSource {
+  const float* f = nullptr;    // float plane, or
+  const int32_t* i = nullptr;  // atom_id plane
+  int stride = 1, offset = 0;
+};
+
+void add_planes(const Frame& f, std::vector<std::string>* names, std::vector<ChannelSource>* sources) {
+  auto add = [&](const char* name, const std::vector<float>& plane, int stride, int offset) {
+    if (plane.empty()) return;
+    names->push_back(name);
+    if (sources) sources->push_back({plane.data(), nullptr, stride, offset});
+  };
+  add("R", f.rgba, 4, 0);
+  add("G", f.rgba, 4, 1);
+  add("B", f.rgba, 4, 2);
+  add("A", f.rgba, 4, 3);
+  add("Z", f.z, 1, 0);
+  add("N.X", f.normal, 3, 0);
+  add("N.Y", f.normal, 3, 1);
+  add("N.Z", f.normal, 3, 2);
+  add("AO", f.ao, 1, 0);
+  add("AO_stderr", f.ao_stderr, 1, 0);
+  add("albedo.R", f.albedo, 3, 0);
+  add("albedo.G", f.albedo, 3, 1);
+  add("albedo.B", f.albedo, 3, 2);
+  if (!f.atom_id.empty()) {
+    names->push_back("atom_id");
+    if (sources) sources->push_back({nullptr, f.atom_id.data(), 1, 0});
+  }
+}
+
+uint8_t to_srgb8(float linear) {
+  if (!(linear > 0)) return 0;  // also NaN
+  const double s = linear_to_srgb(linear);
+  if (s >= 1) return 255;
+  return uint8_t(std::floor(s * 255.0 + 0.5));
+}
+
+}  // namespace
+
+std::vector<std::string> exr_channel_names(const Frame& frame) {
+  std::vector<std::string> names;
+  add_planes(frame, &names, nullptr);
+  return names;
+}
+
+void write_exr(const Frame& frame, const std::string& path) {
+  check_output_path(path, ".exr");
+  check_frame(frame, path);
+  std::vector<std::string> names;
+  std::vector<ChannelSource> sources;
+  add_planes(frame, &names, &sources);
+  OIIO::ImageSpec spec(frame.width, frame.height, int(names.size()), OIIO::TypeDesc::FLOAT);
+  spec.channelnames = names;
+  spec.alpha_channel = 3;
+  spec.z_channel = frame.z.empty() ? -1 : 4;
+  spec.attribute("compression", "zip");
+  spec.attribute("oiio:ColorSpace", "Linear");
+  for (const auto& kv : frame.metadata) spec.attribute(kv.first, kv.second);
+  const size_t w = size_t(frame.width);
+  write_atomic<float>(path, "openexr", spec, [&](int y0, int y1, float* out) {
+    for (size_t p = size_t(y0) * w; p < size_t(y1) * w; ++p) {
+      for (const ChannelSource& c : sources) {
+        const size_t k = p * size_t(c.stride) + size_t(c.offset);
+        *out++ = c.f ? c.f[k] : float(c.i[k]);
+      }
+    }
+  });
+}
+
+void write_png(const Frame& frame, const std::string& path) {
+  check_output_path(path, ".png");
+  check_frame(frame, path);
+  OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  for (const auto& kv : frame.metadata) spec.attribute(kv.first, kv.second);
+  const size_t w = size_t(frame.width);
+  write_atomic<uint8_t>(path, "png", spec, [&](int y0, int y1, uint8_t* out) {
+    for (size_t p = size_t(y0) * w; p < size_t(y1) * w; ++p)
+      for (size_t c = 0; c < 3; ++c) *out++ = to_srgb8(frame.rgba[4 * p + c]);
+  });
+}
+
+Frame read_exr(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw InputError(path + ": cannot read image: " + OIIO::geterror());
+  if (std::string(in->format_name()) != "openexr")
+    throw InputError(path + ": not an OpenEXR file (" + in->format_name() + ")");
+  const OIIO::ImageSpec spec = in->spec();
+  if (spec.deep || spec.depth > 1 || spec.x != 0 || spec.y != 0)
+    throw InputError(path + ": unsupported EXR layout (deep, volume or offset data window)");
+  std::map<std::string, int> index;
+  for (int c = 0; c < spec.nchannels; ++c) index[spec.channelnames[size_t(c)]] = c;
+  const int nch = spec.nchannels;
+  Frame f;
+  f.width = spec.width;
+  f.height = spec.height;
+  const size_t n = f.pixel_count();
+  std::vector<float> px(n * size_t(nch));
+  if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, px.data()))
+    throw DeviceError(path + ": cannot read pixels: " + in->geterror());
+  in->close();
+
+  // Copies channels `names` (all or none must exist) into `plane`; false when none exist.
+  auto gather = [&](std::initializer_list<const char*> names, std::vector<float>& plane, int stride) {
+    int found = 0;
+    for (const char* name : names) found += index.count(name) ? 1 : 0;
+    if (found == 0) return false;
+    if (found != int(names.size()))
+      throw InputError(path + ": incomplete channel group starting with \"" + *names.begin() + "\"");
+    plane.assign(n * size_t(stride), 0.0f);
+    int offset = 0;
+    for (const char* name : names) {
+      const int c = index[name];
+      for (size_t p = 0; p < n; ++p)
+        plane[p * size_t(stride) + size_t(offset)] = px[p * size_t(nch) + size_t(c)];
+      ++offset;
+    }
+    return true;
+  };
+  std::vector<float> rgb, alpha;
+  if (!gather({"R", "G", "B"}, rgb, 3)) throw InputError(path + ": no R, G, B channels");
+  const bool has_alpha = gather({"A"}, alpha, 1);
+  f.rgba.resize(4 * n);
+  for (size_t p = 0; p < n; ++p) {
+    for (size_t c = 0; c < 3; ++c) f.rgba[4 * p + c] = rgb[3 * p + c];
+    f.rgba[4 * p + 3] = has_alpha ? alpha[p] : 1.0f;
+  }
+  gather({"Z"}, f.z, 1);
+  gather({"N.X", "N.Y", "N.Z"}, f.normal, 3);
+  gather({"AO"}, f.ao, 1);
+  gather({"AO_stderr"}, f.ao_stderr, 1);
+  gather({"albedo.R", "albedo.G", "albedo.B"}, f.albedo, 3);
+  std::vector<float> ids;
+  if (gather({"atom_id"}, ids, 1)) {
+    f.atom_id.resize(n);
+    for (size_t p = 0; p < n; ++p) {
+      const float v = ids[p];
+      if (!(v >= -1 && v < float(MAX_EXACT_ID)) || v != std::floor(v))
+        throw InputError(path + ": atom_id " + std::to_string(v) + " is not an atom index or -1");
+      f.atom_id[p] = int32_t(v);
+    }
+  }
+  for (const auto& p : spec.extra_attribs)
+    if (p.type() == OIIO::TypeDesc::STRING && valid_metadata_key(p.name().string()))
+      f.metadata[p.name().string()] = p.get_string();
+  return f;
+}
+
+}  // namespace ocular

@@ -1,0 +1,35 @@
+// Writing and reading Frames (docs/aovs.md). Writes are atomic: the image goes to a
+// temporary file in the target's folder ("<stem>.tmp-<pid>-<n><ext>") that is renamed over
+// the target only after a successful close; on failure the temporary is removed and the
+// old target, if any, is left untouched.
+// Errors: InputError for what the caller can fix (missing output folder, wrong extension,
+// inconsistent Frame, unreadable or unsuitable input file); DeviceError for I/O failures.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "common/render/frame.h"
+
+namespace ocular {
+
+// The EXR channel names written for `frame`, in the order given to the writer:
+// R G B A, then Z, N.X N.Y N.Z, AO AO_stderr, albedo.R albedo.G albedo.B, atom_id for the
+// planes that are present. (OpenEXR itself stores channels sorted by name, and readers
+// such as OpenImageIO present them in their own canonical order: look channels up by name.)
+std::vector<std::string> exr_channel_names(const Frame& frame);
+
+// One-part scanline OpenEXR, 32-bit float channels, ZIP compression; Frame::metadata as
+// string attributes (keys must look like "namespace:name", e.g. "ocular:backend").
+// atom_id is stored as float (exact below 2^24; larger ids are rejected).
+void write_exr(const Frame& frame, const std::string& path);
+
+// 8-bit sRGB PNG of the color: RGB only (A is dropped, RGB is already composited over
+// the background), each channel round(255 * clamp(linear_to_srgb(c), 0, 1)), NaN -> 0.
+void write_png(const Frame& frame, const std::string& path);
+
+// Reads an EXR written by write_exr (or any EXR with at least R, G, B): the planes whose
+// channels exist are filled (A defaults to 1 when absent), the others left empty; string
+// attributes named "namespace:name" (other than oiio:/openexr:) become metadata.
+Frame read_exr(const std::string& path);
+
+}  // namespace ocular

@@ -1,0 +1,88 @@
+#include "common/scene/color_scheme.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/chem/element_data.h"
+
+namespace ocular {
+
+namespace {
+
+Rgb from_srgb(const Rgb& c) { return Rgb(srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b)); }
+
+Rgb lerp(const Rgb& a, const Rgb& b, double t) {
+  // (1-t)a + tb: exactly a at t = 0 and exactly b at t = 1.
+  return Rgb(float((1 - t) * a.r + t * b.r), float((1 - t) * a.g + t * b.g), float((1 - t) * a.b + t * b.b));
+}
+
+// A qualitative palette for chains (sRGB), repeated cyclically.
+const Rgb kChainPalette[] = {
+    {0.122f, 0.467f, 0.706f}, {1.000f, 0.498f, 0.055f}, {0.173f, 0.627f, 0.173f}, {0.839f, 0.153f, 0.157f},
+    {0.580f, 0.404f, 0.741f}, {0.549f, 0.337f, 0.294f}, {0.890f, 0.467f, 0.761f}, {0.498f, 0.498f, 0.498f},
+    {0.737f, 0.741f, 0.133f}, {0.090f, 0.745f, 0.812f},
+};
+
+}  // namespace
+
+Rgb rainbow(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  // Hue from 240 deg (blue) to 0 deg (red) at full saturation, in sRGB, then linearized.
+  double h = (1.0 - t) * 240.0 / 60.0;
+  int i = int(std::floor(h));
+  double f = h - i;
+  double r = 0, g = 0, b = 0;
+  switch (std::clamp(i, 0, 4)) {
+    case 0: r = 1; g = f; break;          // red -> yellow
+    case 1: r = 1 - f; g = 1; break;      // yellow -> green
+    case 2: g = 1; b = f; break;          // green -> cyan
+    case 3: g = 1 - f; b = 1; break;      // cyan -> blue
+    default: b = 1; break;
+  }
+  return from_srgb(Rgb(float(r), float(g), float(b)));
+}
+
+std::vector<Rgb> atom_colors(const Structure& s, const std::vector<uint8_t>& mask, const ColorSpec& spec) {
+  const size_t n = s.atom_count();
+  std::vector<Rgb> out(n, spec.uniform);
+  switch (spec.scheme) {
+    case ColorScheme::Uniform:
+      break;
+    case ColorScheme::Element:
+      for (size_t i = 0; i < n; ++i) out[i] = from_srgb(element_info(s.element[i]).cpk_srgb);
+      break;
+    case ColorScheme::Chain: {
+      const size_t k = sizeof(kChainPalette) / sizeof(kChainPalette[0]);
+      for (size_t i = 0; i < n; ++i) {
+        int chain = s.residues[s.residue[i]].chain;
+        out[i] = from_srgb(kChainPalette[size_t(chain) % k]);
+      }
+      break;
+    }
+    case ColorScheme::ResidueIndex: {
+      // Rainbow over the residues that hold selected atoms, in file order.
+      uint32_t lo = UINT32_MAX, hi = 0;
+      for (size_t i = 0; i < n; ++i)
+        if (mask[i]) { lo = std::min(lo, s.residue[i]); hi = std::max(hi, s.residue[i]); }
+      double span = hi > lo ? double(hi - lo) : 1.0;
+      for (size_t i = 0; i < n; ++i) out[i] = rainbow(lo == UINT32_MAX ? 0.0 : (double(s.residue[i]) - lo) / span);
+      break;
+    }
+    case ColorScheme::BFactor: {
+      double lo = spec.bfactor_min, hi = spec.bfactor_max;
+      if (std::isnan(lo) || std::isnan(hi)) {
+        double mn = HUGE_VAL, mx = -HUGE_VAL;
+        for (size_t i = 0; i < n; ++i)
+          if (mask[i]) { mn = std::min(mn, double(s.b_factor[i])); mx = std::max(mx, double(s.b_factor[i])); }
+        if (std::isnan(lo)) lo = mn;
+        if (std::isnan(hi)) hi = mx;
+      }
+      double span = hi > lo ? hi - lo : 1.0;
+      for (size_t i = 0; i < n; ++i) out[i] = lerp(spec.low, spec.high, std::clamp((s.b_factor[i] - lo) / span, 0.0, 1.0));
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace ocular

@@ -1,0 +1,2 @@
+add_library(ocular_rt_layout STATIC ao_volume.cpp)
+target_link_libraries(ocular_rt_layout PUBLIC ocular_base)

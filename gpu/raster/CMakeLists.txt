@@ -1,0 +1,18 @@
+# Shaders are source files, embedded at build time like the kernels; looked up by their
+# path under shaders/.
+file(GLOB OCULAR_GLSL_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/shaders
+     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
+set(_glsl_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+ocular_embed_sources(${_glsl_gen} ocular::gpu shader_source ${CMAKE_CURRENT_SOURCE_DIR}/shaders ${OCULAR_GLSL_FILES})
+add_library(ocular_rt_raster STATIC
+  ${_glsl_gen}
+  egl_context.cpp
+  gl_program.cpp
+  rt_ao_passes.cpp
+  rt_gbuffer.cpp
+  rt_mesh_pass.cpp
+  rt_renderer.cpp
+  rt_ses_pass.cpp
+  rt_view.cpp
+)
+target_link_libraries(ocular_rt_raster PUBLIC ocular_rt_layout ocular_render OpenGL::OpenGL OpenGL::EGL)

@@ -1,0 +1,199 @@
+// End-to-end tests of the `ocular` command line: outputs, and one clear line (with a
+// non-zero exit and no output file) for every kind of bad input.
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "tests/support/test_paths.h"
+
+namespace ocular::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+size_t count_lines(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
+
+// The error contract: exit code 1, exactly one line on stderr that contains `needle`,
+// and no output image left behind.
+void expect_input_error(const CommandResult& r, const std::string& needle, const std::string& dir) {
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("ocular: error:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.err;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    std::string ext = e.path().extension().string();
+    EXPECT_TRUE(ext != ".exr" && ext != ".png") << "left " << e.path();
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left " << e.path();
+  }
+}
+
+std::vector<std::string> exr_channels(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return {};
+  std::vector<std::string> names = in->spec().channelnames;
+  in->close();
+  return names;
+}
+
+TEST(Cli, DefaultRenderWritesExrAndPng) {
+  std::string dir = make_temp_dir("cli_default");
+  CommandResult r = run_ocular("render --size 96x72 --spp 8 --quiet", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet
+  ASSERT_TRUE(file_exists(dir + "/ocular.exr"));
+  ASSERT_TRUE(file_exists(dir + "/ocular.png"));
+  std::vector<std::string> want = {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "AO", "AO_stderr",
+                                   "albedo.R", "albedo.G", "albedo.B", "atom_id"};
+  // OpenEXR stores channels sorted by name (readers see R G B A first): the names are
+  // the contract, not their order in the file.
+  std::vector<std::string> got = exr_channels(dir + "/ocular.exr");
+  std::sort(want.begin(), want.end());
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, want);
+}
+
+TEST(Cli, StructureFileWithRepresentation) {
+  std::string dir = make_temp_dir("cli_repr");
+  std::string pdb = scenes_dir() + "/structures/1crn.pdb";
+  CommandResult r = run_ocular("render '" + pdb + "' --repr ball-and-stick --size 64x48 --spp 2 -o bs.exr", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(file_exists(dir + "/bs.exr"));
+  EXPECT_TRUE(file_exists(dir + "/bs.png"));
+  EXPECT_NE(r.err.find("wrote"), std::string::npos);  // the summary when not quiet
+}
+
+TEST(Cli, PngOnlyOutput) {
+  std::string dir = make_temp_dir("cli_png");
+  CommandResult r = run_ocular("render --size 32x24 --spp 1 -q -o only.png", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(file_exists(dir + "/only.png"));
+  EXPECT_FALSE(file_exists(dir + "/only.exr"));
+}
+
+TEST(Cli, InfoPrintsCounts) {
+  CommandResult r = run_ocular("info '" + scenes_dir() + "/structures/1crn.pdb'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("327"), std::string::npos) << r.out;  // atoms
+  EXPECT_NE(r.out.find("46"), std::string::npos) << r.out;   // residues
+}
+
+TEST(Cli, HelpEverywhere) {
+  for (const char* a : {"--help", "render --help", "info --help"}) {
+    CommandResult r = run_ocular(a);
+    EXPECT_EQ(r.exit_code, 0) << a;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << a << ": " << r.out;
+  }
+}
+
+TEST(Cli, MissingFile) {
+  std::string dir = make_temp_dir("cli_missing");
+  expect_input_error(run_ocular("render nope.pdb -q", dir), "nope.pdb", dir);
+  expect_input_error(run_ocular("render nope.json -q", dir), "nope.json", dir);
+}
+
+TEST(Cli, EmptyFile) {
+  std::string dir = make_temp_dir("cli_empty");
+  write_file(dir + "/empty.pdb", "");
+  expect_input_error(run_ocular("render empty.pdb -q", dir), "empty.pdb", dir);
+  write_file(dir + "/empty.json", "");
+  expect_input_error(run_ocular("render empty.json -q", dir), "empty.json", dir);
+}
+
+const char* kAtomLine = "ATOM      1  N   THR A   1      17.047  14.099   3.625  1.00 13.79           N\n";
+
+TEST(Cli, TruncatedPdbLineNamesTheLine) {
+  std::string dir = make_temp_dir("cli_trunc");
+  write_file(dir + "/t.pdb", std::string(kAtomLine) + "ATOM      2  CA  THR A   1      16.967  12.7\n");
+  CommandResult r = run_ocular("render t.pdb -q", dir);
+  expect_input_error(r, "t.pdb", dir);
+  EXPECT_NE(r.err.find(":2"), std::string::npos) << r.err;  // line 2
+}
+
+TEST(Cli, NanAndHugeCoordinates) {
+  std::string dir = make_temp_dir("cli_nan");
+  write_file(dir + "/nan.pdb",
+             std::string(kAtomLine) + "ATOM      2  CA  THR A   1         nan  12.784   4.338  1.00 10.80           C\n");
+  CommandResult r = run_ocular("render nan.pdb -q", dir);
+  expect_input_error(r, "nan.pdb", dir);
+  write_file(dir + "/huge.cif",
+             "data_x\nloop_\n_atom_site.group_PDB\n_atom_site.id\n_atom_site.type_symbol\n_atom_site.label_atom_id\n"
+             "_atom_site.label_comp_id\n_atom_site.label_asym_id\n_atom_site.label_seq_id\n_atom_site.Cartn_x\n"
+             "_atom_site.Cartn_y\n_atom_site.Cartn_z\n_atom_site.occupancy\n_atom_site.B_iso_or_equiv\n"
+             "ATOM 1 C CA ALA A 1 1e30 0 0 1 10\n");
+  r = run_ocular("render huge.cif -q", dir);
+  expect_input_error(r, "huge.cif", dir);
+}
+
+TEST(Cli, UnknownRepresentation) {
+  std::string dir = make_temp_dir("cli_repr_bad");
+  expect_input_error(run_ocular("render --repr cartoonish -q", dir), "cartoonish", dir);
+  write_file(dir + "/s.json", "{\"structures\": [\"" + scenes_dir() +
+                                  "/structures/1crn.pdb\"], \"representations\": [{\"type\": \"spacefil\"}]}");
+  CommandResult r = run_ocular("render s.json -q", dir);
+  expect_input_error(r, "spacefil", dir);
+  EXPECT_NE(r.err.find("$.representations[0].type"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ZeroSizeImage) {
+  std::string dir = make_temp_dir("cli_zero");
+  expect_input_error(run_ocular("render --size 0x0 -q", dir), "--size", dir);
+  write_file(dir + "/z.json", "{\"structures\": [\"" + scenes_dir() +
+                                  "/structures/1crn.pdb\"], \"representations\": [{\"type\": \"spacefill\"}],"
+                                  " \"image\": {\"width\": 0, \"height\": 10}}");
+  expect_input_error(run_ocular("render z.json -q", dir), "$.image.width", dir);
+}
+
+TEST(Cli, NegativeRadiusAndProbe) {
+  std::string dir = make_temp_dir("cli_neg");
+  std::string head = "{\"structures\": [\"" + scenes_dir() + "/structures/1crn.pdb\"], \"representations\": [";
+  write_file(dir + "/p.json", head + "{\"type\": \"sas\", \"probe_radius_A\": -1.4}]}");
+  expect_input_error(run_ocular("render p.json -q", dir), "probe_radius_A", dir);
+  write_file(dir + "/r.json", head + "{\"type\": \"sticks\", \"stick_radius_A\": -0.2}]}");
+  expect_input_error(run_ocular("render r.json -q", dir), "stick_radius_A", dir);
+}
+
+TEST(Cli, UnknownSceneKeyHasItsPath) {
+  std::string dir = make_temp_dir("cli_key");
+  write_file(dir + "/k.json", "{\"structures\": [\"" + scenes_dir() +
+                                  "/structures/1crn.pdb\"], \"representations\": [{\"type\": \"spacefill\","
+                                  " \"colour\": \"chain\"}]}");
+  CommandResult r = run_ocular("render k.json -q", dir);
+  expect_input_error(r, "$.representations[0].colour", dir);
+}
+
+TEST(Cli, BadSelection) {
+  std::string dir = make_temp_dir("cli_sel");
+  write_file(dir + "/s.json", "{\"structures\": [\"" + scenes_dir() +
+                                  "/structures/1crn.pdb\"], \"representations\": [{\"type\": \"spacefill\","
+                                  " \"selection\": \"chain A and\"}]}");
+  expect_input_error(run_ocular("render s.json -q", dir), "chain A and", dir);
+}
+
+TEST(Cli, BadOptionValues) {
+  std::string dir = make_temp_dir("cli_opts");
+  expect_input_error(run_ocular("render --spp 0 -q", dir), "--spp", dir);
+  expect_input_error(run_ocular("render --backend warp -q", dir), "--backend", dir);
+  expect_input_error(run_ocular("render -o out.tiff -q", dir), "out.tiff", dir);
+  expect_input_error(run_ocular("render -q -o missing_dir/out.exr --size 8x8 --spp 1", dir), "missing_dir", dir);
+  CommandResult r = run_ocular("render --spp banana", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.err), 1u) << r.err;
+}
+
+TEST(Cli, FailedRenderKeepsThePreviousImage) {
+  // An existing output is replaced only by a complete new one.
+  std::string dir = make_temp_dir("cli_keep");
+  ASSERT_EQ(run_ocular("render --size 16x12 --spp 1 -q -o keep.exr", dir).exit_code, 0);
+  auto before = fs::file_size(dir + "/keep.exr");
+  write_file(dir + "/bad.pdb", "garbage\n");
+  CommandResult r = run_ocular("render bad.pdb --size 16x12 --spp 1 -q -o keep.exr", dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(fs::file_size(dir + "/keep.exr"), before);
+}
+
+}  // namespace
+}  // namespace ocular::test
