@@ -39,7 +39,8 @@
 #endif
 
 using namespace ocular;
-using namespace ocular::gpu;
+using namespace ocular::rt;
+using namespace ocular::bench;
 using json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
@@ -53,12 +54,9 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) throw InputError("missing value after " + a);
-      return argv[++i];
-    };
+  for (ArgReader args(argc, argv); args.next();) {
+    const std::string a = args.flag();
+    auto next = [&] { return args.value(); };
     if (a == "--runs") {
       o.runs = std::max(1, std::atoi(next().c_str()));
     } else if (a == "--resolutions") {
@@ -155,9 +153,11 @@ void run_case(AoVolumeBuilder& builder, const std::string& device, const std::st
   j["runs"] = runs;
   j["device"] = device;
   std::cout << j.dump() << std::endl;
-  std::fprintf(stderr, "%-12s %-5s %8zu atoms  res %3d  %4dx%4dx%4d  total %8.3f ms (upload %.3f, kernels %.3f, readback %.3f)\n",
-               name.c_str(), repr, atoms, resolution, v.nx, v.ny, v.nz, median(tot) * 1e3, median(up) * 1e3,
-               median(ker) * 1e3, median(rb) * 1e3);
+  std::fprintf(
+      stderr,
+      "%-12s %-5s %8zu atoms  res %3d  %4dx%4dx%4d  total %8.3f ms (upload %.3f, kernels %.3f, readback %.3f)\n",
+      name.c_str(), repr, atoms, resolution, v.nx, v.ny, v.nz, median(tot) * 1e3, median(up) * 1e3, median(ker) * 1e3,
+      median(rb) * 1e3);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // area (cpu_ref/exact/sphere_union_area.h) against FreeSASA's Lee–Richards in the same run, on
 // the same atoms (FreeSASA's defaults: no HETATM, no hydrogens) with the same radii
 // (ProtOr) and probe (1.4 A): time and area. JSON lines on stdout, one per structure,
-// plus a "meta" line. Target (issue 5): for a ~10k-atom protein the exact SAS takes no
+// plus a "meta" line. Target: for a ~10k-atom protein the exact SAS takes no
 // more time than FreeSASA's default Lee–Richards (20 slices): time_ratio <= 1.
 // Times are wall clock, best of 3 (FreeSASA's includes reading its PDB file; ours
 // excludes reading the structure, which is done once).
@@ -30,7 +30,8 @@ std::string resolve(const std::string& p) { return resolve_source_path(p, OCULAR
 bool freesasa(const std::string& pdb, int slices, double* area, double* seconds) {
   const std::string out = (std::filesystem::temp_directory_path() / "ocular_area_bench.json").string();
   char cmd[2048];
-  std::snprintf(cmd, sizeof cmd, "freesasa --lee-richards --resolution=%d --format=json --depth=structure '%s' > '%s' 2>/dev/null",
+  std::snprintf(cmd, sizeof cmd,
+                "freesasa --lee-richards --resolution=%d --format=json --depth=structure '%s' > '%s' 2>/dev/null",
                 slices, pdb.c_str(), out.c_str());
   *seconds = kInf;
   for (int k = 0; k < 3; ++k) {

@@ -1,6 +1,8 @@
 // Small helpers shared by ocular_render_bench's files: clocks, CPU time, load average,
 // peak RSS, JSON-line output.
 #pragma once
+#include "common/base/error.h"
+#include "common/base/timer.h"
 #include <sys/resource.h>
 #include <sys/stat.h>
 
@@ -17,15 +19,34 @@
 
 namespace ocular::bench {
 
+// Reads a command line one flag at a time: `for (ArgReader args(argc, argv); args.next();)`
+// then args.flag() and, for a flag that takes one, args.value() (InputError when missing).
+class ArgReader {
+ public:
+  ArgReader(int argc, char** argv) : argc_(argc), argv_(argv) {}
+  bool next() {
+    if (++i_ >= argc_) return false;
+    flag_ = argv_[i_];
+    return true;
+  }
+  const std::string& flag() const { return flag_; }
+  std::string value() {
+    if (i_ + 1 >= argc_) throw InputError("missing value after " + flag_);
+    return argv_[++i_];
+  }
+
+ private:
+  int argc_;
+  char** argv_;
+  int i_ = 0;
+  std::string flag_;
+};
+
 using json = nlohmann::ordered_json;
-using Clock = std::chrono::steady_clock;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-inline double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // Process-wide peak resident set so far, MB.
 inline double peak_rss_MB() {

@@ -1,5 +1,5 @@
-// ocular_gaussian_bench: the Gaussian density surface's speed/accuracy trade (issue 5,
-// item 5). stdout: one JSON object per line; stderr: human notes. Lines:
+// ocular_gaussian_bench: the Gaussian density surface's speed/accuracy trade.
+// stdout: one JSON object per line; stderr: human notes. Lines:
 //   {"bench":"meta", date, cpu, hardware_threads, cl_device, gl, mode, row_budget_s, ...}
 //   {"bench":"gaussian_area", structure, atoms, preset, H, dims, vdb_density_s, vdb_mesh_s,
 //    vdb_area_A2, vdb_triangles, vdb_bytes, dense_bytes, rt_density_s, rt_mc_s, rt_area_A2,
@@ -53,6 +53,7 @@
 #include "gpu/compute/gaussian_surface_mesher.h"
 #include "gpu/rt_backend.h"
 #include "validate/metrics/image_metrics.h"
+#include "validate/report/metrics_json.h"
 
 #ifndef OCULAR_SOURCE_DIR
 #define OCULAR_SOURCE_DIR "."
@@ -66,7 +67,7 @@ namespace {
 constexpr double kProbeA = 1.4;
 constexpr double kIsovalue = 0.5;
 const std::vector<double> kSpacings{2.0, 1.0, 0.5, 0.25};  // coarse to fine
-constexpr double kScalingTargetS = 2.0;                     // issue 5: 1M atoms, H = 1, PoCL
+constexpr double kScalingTargetS = 2.0;                     // target: 1M atoms, H = 1, PoCL
 
 struct Options {
   bool quick = false;
@@ -78,12 +79,9 @@ struct Options {
 
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) throw InputError("missing value after " + a);
-      return argv[++i];
-    };
+  for (ArgReader args(argc, argv); args.next();) {
+    const std::string a = args.flag();
+    auto next = [&] { return args.value(); };
     if (a == "--quick") o.quick = true;
     else if (a == "--only") {
       o.only = next();
@@ -205,16 +203,16 @@ struct RtRow {
   }
 };
 
-RtRow run_rt(gpu::GaussianSurfaceMesher* mesher, const GaussianSurfacePrim& p) {
+RtRow run_rt(rt::GaussianSurfaceMesher* mesher, const GaussianSurfacePrim& p) {
   RtRow r;
   if (!mesher) {
     r.error = "no OpenCL device";
     return r;
   }
   try {
-    gpu::GaussianMeshOptions mo;
+    rt::GaussianMeshOptions mo;
     mo.attributes = false;  // area and timing only
-    gpu::GaussianSurfaceMesh m = mesher->build(p, mo);
+    rt::GaussianSurfaceMesh m = mesher->build(p, mo);
     r.density_s = m.stats.density_s;
     r.mc_s = m.stats.mc_s;
     r.area = mesh_area_A2(m.mesh);
@@ -230,7 +228,7 @@ double finite_or0(double x) { return std::isfinite(x) ? x : 0.0; }
 // ---------------------------------------------------------------------------------------
 // 1. gaussian_area
 
-void bench_area(const Options& o, gpu::GaussianSurfaceMesher* mesher) {
+void bench_area(const Options& o, rt::GaussianSurfaceMesher* mesher) {
   std::vector<std::string> paths{resolve_path("scenes/structures/1crn.pdb"), resolve_path("scenes/structures/1af6.pdb"),
                                  resolve_path("scenes/structures/1aon.pdb.gz")};
   const std::string ribo = find_ribosome(o);
@@ -289,8 +287,8 @@ void bench_area(const Options& o, gpu::GaussianSurfaceMesher* mesher) {
         j["loadavg_1m"] = loadavg_1m();
         emit(j);
         std::fprintf(stderr, "  %-9s H %.2f: %5lldx%5lldx%5lld  vdb %.3f+%.3f s area %.1f | rt %.3f+%.3f s area %.1f\n",
-                     preset.c_str(), H, (long long)L.nx, (long long)L.ny, (long long)L.nz, v.density_s, v.mesh_s, v.area,
-                     r.density_s, r.mc_s, r.area);
+                     preset.c_str(), H, (long long)L.nx, (long long)L.ny, (long long)L.nz, v.density_s, v.mesh_s,
+                     v.area, r.density_s, r.mc_s, r.area);
         last_total = finite_or0(v.density_s + v.mesh_s) + finite_or0(r.density_s + r.mc_s);
       }
     }
@@ -303,7 +301,7 @@ void bench_area(const Options& o, gpu::GaussianSurfaceMesher* mesher) {
 void bench_image(const Options& o, bool have_cl) {
   (void)o;
   std::string why;
-  if (!have_cl || !gpu::EglContext::available(&why)) {
+  if (!have_cl || !rt::EglContext::available(&why)) {
     emit(json{{"bench", "gaussian_image"},
               {"skipped", have_cl ? "no EGL/OpenGL 4.5: " + why : std::string("no OpenCL device")}});
     return;
@@ -311,9 +309,9 @@ void bench_image(const Options& o, bool have_cl) {
   const std::string path = resolve_path("scenes/structures/1crn.pdb");
   const int W = 320, Hpx = 240;
   EmbreeDevice edev;
-  std::unique_ptr<gpu::RtBackend> backend;
+  std::unique_ptr<rt::Backend> backend;
   try {
-    backend = std::make_unique<gpu::RtBackend>();
+    backend = std::make_unique<rt::Backend>();
   } catch (const DeviceError& e) {
     emit(json{{"bench", "gaussian_image"}, {"skipped", std::string("rt backend: ") + e.what()}});
     return;
@@ -334,7 +332,7 @@ void bench_image(const Options& o, bool have_cl) {
     const Camera cam = make_camera(scene, g);
 
     // The exact implicit surface (no grid; H does not matter), once per preset.
-    ReferenceOptions ro;
+    RenderSpec ro;
     ro.spp = 4;
     ro.min_spp = 4;
     ro.ao_rays_per_sample = 1;
@@ -357,17 +355,16 @@ void bench_image(const Options& o, bool have_cl) {
       j["width"] = W;
       j["height"] = Hpx;
       try {
-        gpu::RtStats warm, st;
-        backend->render(g, cam, scene, AoMethod::None, &warm);
+        rt::RtStats warm, st;
+        Scene flat = scene;
+        flat.ao.method = AoMethod::None;
+        backend->render(g, cam, flat, flat.render, &warm);
         const auto t0 = Clock::now();
-        const Frame test = backend->render(g, cam, scene, AoMethod::None, &st);
+        const Frame test = backend->render(g, cam, flat, flat.render, &st);
         const double wall = seconds_since(t0);
         const validate::ImageMetrics m = validate::compare_frames(ref, test);
-        auto opt = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
-        j["coverage_iou"] = opt(m.coverage_iou);
-        j["depth_mae_A"] = opt(m.depth_mae_A);
-        j["depth_p99_A"] = opt(m.depth_p99_A);
-        j["normal_mean_deg"] = opt(m.normal_mean_deg);
+        const json mj = validate::metrics_to_json(m);
+        for (const char* key : {"coverage_iou", "depth_mae_A", "depth_p99_A", "normal_mean_deg"}) j[key] = mj[key];
         j["rt_frame_s"] = r6(st.total_s);
         j["rt_frame_wall_s"] = r6(wall);
         j["rt_density_s"] = r6(st.density_s);
@@ -394,7 +391,7 @@ void bench_image(const Options& o, bool have_cl) {
 // ---------------------------------------------------------------------------------------
 // 3. gaussian_scaling
 
-void bench_scaling(const Options& o, gpu::GaussianSurfaceMesher* mesher) {
+void bench_scaling(const Options& o, rt::GaussianSurfaceMesher* mesher) {
   const std::string path = resolve_path("scenes/structures/1af6.pdb");
   const AtomSet base = heavy_atoms(load_structure(path));
   const double offset = 120.0;
@@ -408,7 +405,7 @@ void bench_scaling(const Options& o, gpu::GaussianSurfaceMesher* mesher) {
     j["preset"] = "quicksurf";
     j["lattice_offset_A"] = offset;
     j["target_s"] = kScalingTargetS;
-    j["target"] = "density + marching cubes at H = 1 A for 1M atoms <= 2 s on PoCL (issue 5)";
+    j["target"] = "density + marching cubes at H = 1 A for 1M atoms <= 2 s on PoCL";
     if (o.quick && copies > 10) {
       j["skipped"] = "--quick stops at ~100k atoms";
       emit(j);
@@ -447,20 +444,20 @@ void bench_scaling(const Options& o, gpu::GaussianSurfaceMesher* mesher) {
 int main(int argc, char** argv) {
   try {
     const Options o = parse(argc, argv);
-    std::unique_ptr<gpu::ClContext> cl;
-    std::unique_ptr<gpu::GaussianSurfaceMesher> mesher;
+    std::unique_ptr<rt::ClContext> cl;
+    std::unique_ptr<rt::GaussianSurfaceMesher> mesher;
     std::string cl_why, cl_device;
     double setup_s = kNaN;
     try {
-      if (gpu::ClContext::available(&cl_why)) {
+      if (rt::ClContext::available(&cl_why)) {
         const auto t0 = Clock::now();
-        cl = std::make_unique<gpu::ClContext>();
-        mesher = std::make_unique<gpu::GaussianSurfaceMesher>(*cl);
+        cl = std::make_unique<rt::ClContext>();
+        mesher = std::make_unique<rt::GaussianSurfaceMesher>(*cl);
         // Warm-up: kernel builds and first allocations stay out of the rows.
         GaussianSurfacePrim w;
         w.atoms.push_back({Vec3d{0, 0, 0}, 1.5, Rgb{1, 1, 1}, 0});
         w.atoms.push_back({Vec3d{1.5, 0, 0}, 1.5, Rgb{1, 1, 1}, 1});
-        gpu::GaussianMeshOptions mo;
+        rt::GaussianMeshOptions mo;
         mo.attributes = false;  // the options run_rt uses (each variant builds its own kernels)
         mesher->build(w, mo);
         mesher->build(w);        // and the renderer's (attributes on)

@@ -71,7 +71,7 @@ OcularRender render_ocular(const EmbreeScene& escene, const Camera& camera, cons
                            const OcularSamples& s) {
   OcularRender r;
   r.s = s;
-  ReferenceOptions ro;
+  RenderSpec ro;
   ro.spp = s.primary_spp;
   ro.ao_rays_per_sample = s.ao_rays;
   ro.seed = scene.render.seed;
@@ -141,7 +141,8 @@ json compare_line(const StructureInfo& info, const char* variant, const OcularRe
   jc["variant"] = variant;
   jc["primary_spp"] = o.s.primary_spp;
   jc["ao_rays_per_sample"] = o.s.ao_rays;
-  std::fprintf(stderr, "  tachyon %s %d AO spp: %.3f s (%.3f CPU-s), AO RMSE %.5f, IoU %.5f -> %s ratio %.2f (CPU %.2f)\n",
+  std::fprintf(stderr,
+               "  tachyon %s %d AO spp: %.3f s (%.3f CPU-s), AO RMSE %.5f, IoU %.5f -> %s ratio %.2f (CPU %.2f)\n",
                info.name.c_str(), t.samples, t.run.wall_s, t.run.cpu_s, double(jc["tachyon_ao_rmse"]), t.iou, variant,
                double(jc["speed_ratio"]), double(jc["cpu_ratio"]));
   return jc;

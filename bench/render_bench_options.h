@@ -10,7 +10,7 @@ struct Options {
   // AO samples per pixel (Tachyon's SAMPLES). Ocular renders them as primary_spp = S / K
   // jittered samples with K = ao_rays AO rays each (S rounded up to a multiple of K).
   std::vector<int> spp{16, 64, 256};
-  int ao_rays = 8;            // K = ReferenceOptions::ao_rays_per_sample
+  int ao_rays = 8;            // K = RenderSpec::ao_rays_per_sample
   int k1_spp = 64;            // AO samples of the extra K = 1 row ("variant":"k1"); 0: none
   std::vector<std::string> structures{"scenes/structures/1crn.pdb", "scenes/structures/1af6.pdb"};
   bool skip_tachyon = false;

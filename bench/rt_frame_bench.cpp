@@ -3,7 +3,7 @@
 //   {"bench":"rt_frame","structure":..,"atoms":..,"repr":..,"ao":..,"width":..,"height":..,
 //    "frames":..,"upload_s":..,"ao_volume_s":..,"geometry_s":..,"ao_pass_s":..,"shade_s":..,
 //    "readback_s":..,"total_s":..,"gl_renderer":..,"cl_device":..}
-// Each time is the median over `--frames` frames. Targets (issue 3, on PoCL + llvmpipe):
+// Each time is the median over `--frames` frames. Targets (PoCL + llvmpipe):
 // 1AF6 spacefill with object-space AO <= 100 ms a frame; cost linear in atoms.
 #include <algorithm>
 #include <chrono>
@@ -65,12 +65,12 @@ int main(int argc, char** argv) {
     }
   }
   std::string why;
-  if (!gpu::EglContext::available(&why)) {
+  if (!rt::EglContext::available(&why)) {
     std::fprintf(stderr, "note: no EGL/OpenGL 4.5 (%s): skipping the real-time benchmark\n", why.c_str());
     return 0;
   }
   try {
-    gpu::RtBackend backend;
+    rt::Backend backend;
     for (const std::string& path : structures) {
       Scene scene = scene_for_structure(path, ReprType::Spacefill);
       scene.image.width = width;
@@ -79,12 +79,13 @@ int main(int argc, char** argv) {
       SceneGeometry g = build_geometry(scene);
       Camera cam = make_camera(scene, g);
       for (AoMethod m : methods) {
-        gpu::RtStats warm;
-        backend.render(g, cam, scene, m, &warm);  // setup: contexts, programs, buffers
+        rt::RtStats warm;
+        scene.ao.method = m;
+        backend.render(g, cam, scene, scene.render, &warm);  // setup: contexts, programs, buffers
         std::vector<double> up, vol, geo, ao, sh, rb, tot;
-        gpu::RtStats st;
+        rt::RtStats st;
         for (int f = 0; f < frames; ++f) {
-          backend.render(g, cam, scene, m, &st);
+          backend.render(g, cam, scene, scene.render, &st);
           up.push_back(st.upload_s); vol.push_back(st.ao_volume_s); geo.push_back(st.geometry_s);
           ao.push_back(st.ao_pass_s); sh.push_back(st.shade_s); rb.push_back(st.readback_s); tot.push_back(st.total_s);
         }

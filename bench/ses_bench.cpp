@@ -1,5 +1,5 @@
 // `ocular_ses_bench [--quick] [--structure PATH]... [--no-pymol] [--no-rt]`: the analytic
-// Solvent Excluded Surface, measured (issue 6, item 8). JSON lines on stdout:
+// Solvent Excluded Surface, measured. JSON lines on stdout:
 //  - "meta": the machine;
 //  - "ses": per structure (FreeSASA's atom set: no HETATM, no hydrogens; ProtOr radii;
 //    probe 1.4 A): atoms, exact area and volume, the reference's Contour-Buildup time
@@ -90,14 +90,14 @@ double best_of(int n, const std::function<void()>& f) {
 }
 
 // The real-time Contour-Buildup: best of 3 after a warm-up (kernels built, buffers sized).
-json rt_build(gpu::SesContourBuildupCl* cb, const SesSurfacePrim& s) {
+json rt_build(rt::SesContourBuildupCl* cb, const SesSurfacePrim& s) {
   if (!cb) return nullptr;
-  gpu::SesBuildStats best;
+  rt::SesBuildStats best;
   best.total_s = kInf;
   size_t tori = 0, probes = 0;
   for (int k = 0; k < 4; ++k) {
-    gpu::SesBuildStats st;
-    const gpu::SesPatchBuffers b = cb->build(s, s.bounds().center(), &st);
+    rt::SesBuildStats st;
+    const rt::SesPatchBuffers b = cb->build(s, s.bounds().center(), &st);
     tori = b.tori.size();
     probes = b.probes.size();
     if (k > 0 && st.total_s < best.total_s) best = st;
@@ -130,20 +130,21 @@ int main(int argc, char** argv) {
       paths.insert(paths.begin() + 1, "scenes/structures/1ubq.pdb");
       paths.push_back("scenes/structures/1aon.pdb.gz");
       if (file_exists(ribosome)) paths.push_back(ribosome);
-      else std::fprintf(stderr, "ocular_ses_bench: %s not found: the 165k-atom ribosome is skipped\n", ribosome.c_str());
+      else
+        std::fprintf(stderr, "ocular_ses_bench: %s not found: the 165k-atom ribosome is skipped\n", ribosome.c_str());
     }
   }
   try {
     json meta = machine_meta();
     meta["probe_A"] = 1.4;
     meta["radii"] = "protor";
-    std::unique_ptr<gpu::ClContext> cl;
-    std::unique_ptr<gpu::SesContourBuildupCl> cb;
+    std::unique_ptr<rt::ClContext> cl;
+    std::unique_ptr<rt::SesContourBuildupCl> cb;
     if (rt) {
       std::string why;
-      if (gpu::ClContext::available(&why)) {
-        cl = std::make_unique<gpu::ClContext>();
-        cb = std::make_unique<gpu::SesContourBuildupCl>(*cl);
+      if (rt::ClContext::available(&why)) {
+        cl = std::make_unique<rt::ClContext>();
+        cb = std::make_unique<rt::SesContourBuildupCl>(*cl);
         meta["cl_device"] = cl->device_name();
       } else {
         meta["rt_note"] = "no OpenCL device: " + why;
@@ -230,7 +231,7 @@ int main(int argc, char** argv) {
       const auto t0 = Clock::now();
       EmbreeScene es(dev, g);
       j["ref_build_s"] = seconds_since(t0);
-      ReferenceOptions ro;
+      RenderSpec ro;
       ro.spp = 1;
       ro.min_spp = 1;
       ro.ao_rays_per_sample = 1;  // unused: AO off
@@ -240,10 +241,10 @@ int main(int argc, char** argv) {
       j["ref_frame_s"] = rs.render_seconds;
       if (rt && cb) {
         try {
-          gpu::RtBackend backend;
-          gpu::RtStats st;
-          backend.render(g, cam, sc, AoMethod::None, &st);
-          backend.render(g, cam, sc, AoMethod::None, &st);
+          rt::Backend backend;
+          rt::RtStats st;
+          backend.render(g, cam, sc, sc.render, &st);
+          backend.render(g, cam, sc, sc.render, &st);
           j["rt_frame_s"] = st.total_s;
           j["rt_gl_renderer"] = st.gl_renderer;
         } catch (const std::exception& e) {

@@ -1,4 +1,5 @@
 #include "bench/tachyon_compare.h"
+#include "common/base/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +22,7 @@ double uniform_ao(const EmbreeScene& scene, const Vec3d& p, const Vec3d& n, int 
   int vis = 0;
   for (int s = 0; s < samples; ++s) {
     Sample2 u = sample_2d(kRefSeed ^ 0x55, stream, uint32_t(s), 1);
-    const double z = u.u, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2 * 3.14159265358979323846 * u.v;
+    const double z = u.u, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2 * kPi * u.v;
     Vec3d w = to_world(Vec3d{r * std::cos(phi), r * std::sin(phi), z}, n);
     vis += scene.occluded(p + n * eps, w, 0.0, kInf) ? 0 : 1;
   }
@@ -154,9 +155,10 @@ void calibrate_tachyon(const Options& opt, const std::string& exe, const EmbreeD
   {
     SceneGeometry g;
     g.spheres.push_back({Vec3d{0, 0, 0}, 1.5, Rgb{1, 1, 1}, 0});
-    cases.push_back({"isolated_sphere", g,
-                     Camera(Projection::Perspective, Vec3d{0.3, 0.2, 9}, Vec3d{0, 0, 0}, Vec3d{0, 1, 0}, 30, 50, 96, 72),
-                     1024, 4096});
+    cases.push_back(
+        {"isolated_sphere", g,
+         Camera(Projection::Perspective, Vec3d{0.3, 0.2, 9}, Vec3d{0, 0, 0}, Vec3d{0, 1, 0}, 30, 50, 96, 72), 1024,
+         4096});
   }
   {
     SceneGeometry g;

@@ -1,4 +1,5 @@
 #include "bench/tachyon_scene.h"
+#include "common/base/math.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -25,7 +26,6 @@ namespace ocular::bench {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // The world mirror that turns Tachyon's left-handed camera into Ocular's right-handed one.
 Vec3d mirror(const Vec3d& v) { return Vec3d{-v.x, v.y, v.z}; }
@@ -129,7 +129,8 @@ TachyonRun run_tachyon(const std::string& exe, const std::string& scene_path, co
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   run.peak_rss_MB = hwm_kB / 1024.0;
-  run.cpu_s = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  run.cpu_s =
+      double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 
   std::ifstream in(log_path, std::ios::binary);
   std::stringstream ss;

@@ -18,7 +18,6 @@
 // both; no exact area exists for it. `--export-mesh` writes the first mesh as PLY or OBJ.
 // `--surface ses`: the analytic Solvent Excluded Surface (cpu_ref/exact/ses_area.h): exact area
 // (total and per atom) and enclosed volume from the Contour-Buildup patches.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -29,16 +28,12 @@
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "common/base/error.h"
-#include "common/scene/gaussian_surface.h"
 #include "common/base/mesh_io.h"
 #include "common/chem/protor_radii.h"
-#include "common/base/triangle_mesh.h"
+#include "common/scene/representation.h"
+#include "common/scene/value_checks.h"
 #include "cpu_ref/grids/vdb_density.h"
-#include "gpu/compute/gaussian_surface_mesher.h"
-#include "common/chem/selection.h"
-#include "cpu_ref/exact/ses_area.h"
-#include "cpu_ref/exact/sphere_union_area.h"
-#include "common/chem/structure_io.h"
+#include "validate/areas/surface_measure.h"
 
 namespace ocular::cli {
 
@@ -71,64 +66,72 @@ std::string describe_radii(const std::string& radii) {
   return "file " + radii;
 }
 
-struct MeshResult {
-  std::string mesher;
-  TriangleMesh mesh;
-  double area_A2 = 0, density_s = 0, mesh_s = 0;
-  uint64_t vdb_bytes = 0, dense_bytes = 0;
-};
+// The area command's one representation: the structure, the selection, the radius set
+// and the surface's parameters, as the renderer would draw it (gray: colors only reach
+// an exported mesh).
+Scene area_scene(const AreaArgs& args, ReprType type, const std::string& radii, double probe_A) {
+  Scene scene;
+  StructureSource src;
+  src.path = args.path;
+  src.model = args.model;
+  scene.structures.push_back(src);
+  Representation rep;
+  rep.type = type;
+  rep.selection = args.selection;
+  rep.radii = radii;
+  rep.probe_radius_A = probe_A;
+  rep.radius_scale = args.radius_scale.value_or(1.0);
+  rep.isovalue = args.isovalue.value_or(0.5);
+  rep.grid_spacing_A = args.spacing_A.value_or(1.0);
+  rep.color.scheme = ColorScheme::Uniform;
+  rep.color.uniform = Rgb{0.8f, 0.8f, 0.8f};
+  scene.representations.push_back(rep);
+  load_scene_structures(scene);
+  return scene;
+}
 
-int run_gaussian_area(const AreaArgs& args, const Structure& s, const std::vector<uint8_t>& mask,
-                      const AtomRadii& radii, size_t fallbacks) {
-  GaussianSurfacePrim surf;
-  surf.isovalue = args.isovalue.value_or(0.5);
-  surf.grid_spacing_A = args.spacing_A.value_or(1.0);
-  const double scale = args.radius_scale.value_or(1.0);
-  if (!(surf.grid_spacing_A > 0) || !std::isfinite(surf.grid_spacing_A)) throw InputError("--spacing must be > 0 A");
-  if (!(scale > 0) || !std::isfinite(scale)) throw InputError("--radius-scale must be > 0");
-  if (!std::isfinite(surf.isovalue)) throw InputError("--isovalue must be a finite number");
-  for (size_t i = 0; i < s.atom_count(); ++i)
-    if (mask[i]) surf.atoms.push_back({s.position[i], scale * radii.radius_A[i], Rgb{0.8f, 0.8f, 0.8f}, int32_t(i)});
-  const bool empty_iso = !(surf.isovalue > 0);
-  std::vector<MeshResult> results;
-  std::vector<std::string> notes;
-  if (empty_iso) notes.push_back("isovalue <= 0: the surface is empty (D > 0 everywhere)");
-  for (const std::string& m : {std::string("vdb"), std::string("rt")}) {
-    if (empty_iso || surf.atoms.empty()) break;
-    if (args.mesher != m && args.mesher != "both") continue;
-    MeshResult r;
-    r.mesher = m;
-    if (m == "vdb") {
-      VdbMeshStats st;
-      r.mesh = gaussian_mesh_vdb(surf, &st);
-      r.density_s = st.density_seconds;
-      r.mesh_s = st.mesh_seconds;
-      r.vdb_bytes = st.vdb_bytes;
-      r.dense_bytes = st.dense_bytes;
-    } else {
-      gpu::GaussianMeshStats st;
-      try {
-        r.mesh = gpu::gaussian_surface_mesh(surf, &st);
-      } catch (const DeviceError& e) {
-        if (args.mesher != "both") throw;
-        notes.push_back(std::string("rt mesher unavailable: ") + e.what());
-        continue;
-      }
-      r.density_s = st.density_s;
-      r.mesh_s = st.mc_s;
-      r.dense_bytes = uint64_t(st.layout.point_count()) * 4;
-    }
-    r.area_A2 = mesh_area_A2(r.mesh);
-    results.push_back(std::move(r));
+nlohmann::json per_atom_json(const Structure& s, const validate::SurfaceMeasure& m) {
+  nlohmann::json list = nlohmann::json::array();
+  for (size_t k = 0; k < m.atoms.size(); ++k) {
+    const uint32_t i = m.atoms[k];
+    const Residue& res = s.residues[s.residue[i]];
+    list.push_back({{"index", i}, {"chain", s.chains[size_t(res.chain)].name}, {"resname", res.name},
+                    {"resid", res.seq_num}, {"name", s.atom_name[i]}, {"radius_A", m.radii_A[k]},
+                    {"area_A2", m.per_atom_A2[k]}});
   }
-  if (!results.empty() && results[0].mesh.triangle_count() == 0)
-    notes.push_back("no triangles: the isovalue is above the density everywhere (an empty surface)");
+  return list;
+}
+
+void print_per_atom(const Structure& s, const validate::SurfaceMeasure& m) {
+  std::printf("%8s %5s %-5s %6s %-5s %8s %12s\n", "index", "chain", "res", "resid", "name", "radius_A", "area_A2");
+  for (size_t k = 0; k < m.atoms.size(); ++k) {
+    const uint32_t i = m.atoms[k];
+    const Residue& r = s.residues[s.residue[i]];
+    std::printf("%8u %5s %-5s %6d %-5s %8.3f %12.6f\n", i, s.chains[size_t(r.chain)].name.c_str(), r.name.c_str(),
+                r.seq_num, s.atom_name[i].c_str(), m.radii_A[k], m.per_atom_A2[k]);
+  }
+}
+
+int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
+  const double scale = args.radius_scale.value_or(1.0);
+  const double spacing = args.spacing_A.value_or(1.0);
+  if (!(spacing > 0) || !std::isfinite(spacing)) throw InputError("--spacing must be > 0 A");
+  if (!(scale > 0) || !std::isfinite(scale)) throw InputError("--radius-scale must be > 0");
+  if (!std::isfinite(args.isovalue.value_or(0.5))) throw InputError("--isovalue must be a finite number");
+  const Scene scene = area_scene(args, ReprType::Gaussian, radii_set, 0.0);
+  validate::MeasureOptions mo;
+  mo.mesh_vdb = args.mesher == "vdb" || args.mesher == "both";
+  mo.mesh_rt = args.mesher == "rt" || args.mesher == "both";
+  mo.rt_failure_is_note = args.mesher == "both";
+  validate::SurfaceMeasure m = validate::measure_surface(scene, 0, mo);
+  const GaussianSurfacePrim& surf = m.gaussian;
+  const bool empty_iso = !(surf.isovalue > 0);
   if (!args.export_mesh.empty()) {
-    if (results.empty()) throw InputError("--export-mesh: there is no mesh to write");
+    if (m.meshes.empty()) throw InputError("--export-mesh: there is no mesh to write");
     if (ends_with(args.export_mesh, ".ply"))
-      write_ply(args.export_mesh, results[0].mesh);
+      write_ply(args.export_mesh, m.meshes[0].mesh);
     else if (ends_with(args.export_mesh, ".obj"))
-      write_obj(args.export_mesh, results[0].mesh);
+      write_obj(args.export_mesh, m.meshes[0].mesh);
     else
       throw InputError("--export-mesh '" + args.export_mesh + "': the file must end in .ply or .obj");
   }
@@ -138,10 +141,10 @@ int run_gaussian_area(const AreaArgs& args, const Structure& s, const std::vecto
     if (surf.atoms.empty() || empty_iso) throw InputError("--export-vdb: there is no density to write");
     write_density_vdb(*compute_density_vdb(surf).grid, args.export_vdb);
   }
-  const double total = results.empty() ? 0.0 : results[0].area_A2;
+  const double total = m.meshes.empty() ? 0.0 : m.meshes[0].area_A2;
   if (args.json) {
     nlohmann::json meshes = nlohmann::json::array();
-    for (const MeshResult& r : results)
+    for (const validate::MeshMeasure& r : m.meshes)
       meshes.push_back({{"mesher", r.mesher},
                         {"area_A2", r.area_A2},
                         {"triangles", r.mesh.triangle_count()},
@@ -152,14 +155,14 @@ int run_gaussian_area(const AreaArgs& args, const Structure& s, const std::vecto
                         {"dense_bytes", r.dense_bytes}});
     nlohmann::json j = {{"structure", args.path},  {"model", args.model},
                         {"surface", "gaussian"},   {"probe_A", nullptr},
-                        {"radii", args.radii},     {"selection", args.selection},
+                        {"radii", radii_set},      {"selection", args.selection},
                         {"method", "mesh"},        {"atoms", surf.atoms.size()},
-                        {"fallback_radii", fallbacks}, {"radius_scale", scale},
+                        {"fallback_radii", m.fallback_radii}, {"radius_scale", scale},
                         {"isovalue", surf.isovalue}, {"spacing_A", surf.grid_spacing_A},
                         {"cutoff_sigmas", surf.cutoff_sigmas},
                         {"truncation_error", gaussian_truncation_error(surf.cutoff_sigmas)},
                         {"total_area_A2", total},  {"meshes", meshes},
-                        {"notes", notes}};
+                        {"notes", m.notes}};
     std::printf("%s\n", j.dump().c_str());
     return 0;
   }
@@ -167,17 +170,18 @@ int run_gaussian_area(const AreaArgs& args, const Structure& s, const std::vecto
   std::printf("surface: gaussian (D = sum exp(-d^2 / 2 alpha^2) = %g, alpha = %g x radius, cutoff %g alpha: "
               "truncation <= %.2g per atom)\n",
               surf.isovalue, scale, surf.cutoff_sigmas, gaussian_truncation_error(surf.cutoff_sigmas));
-  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(args.radii).c_str(), fallbacks);
-  std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), surf.atoms.size(), s.atom_count());
+  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(radii_set).c_str(),
+              m.fallback_radii);
+  std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), surf.atoms.size(), m.structure_atoms);
   std::printf("grid spacing: %g A\n", surf.grid_spacing_A);
-  for (const MeshResult& r : results)
+  for (const validate::MeshMeasure& r : m.meshes)
     std::printf("mesh %-3s: area %.4f A^2, %zu triangles, density %.4f s, mesh %.4f s%s\n", r.mesher.c_str(),
                 r.area_A2, r.mesh.triangle_count(), r.density_s, r.mesh_s,
                 r.vdb_bytes ? (", VDB " + std::to_string(r.vdb_bytes >> 10) + " KiB vs dense " +
                                std::to_string(r.dense_bytes >> 10) + " KiB").c_str()
                             : "");
-  for (const std::string& n : notes) std::printf("note: %s\n", n.c_str());
-  std::printf("total area: %.6f A^2 (%s mesh)\n", total, results.empty() ? "no" : results[0].mesher.c_str());
+  for (const std::string& n : m.notes) std::printf("note: %s\n", n.c_str());
+  std::printf("total area: %.6f A^2 (%s mesh)\n", total, m.meshes.empty() ? "no" : m.meshes[0].mesher.c_str());
   return 0;
 }
 
@@ -187,82 +191,46 @@ int run_ses_area(const AreaArgs& args) {
     throw InputError("--spacing, --radius-scale, --isovalue, --mesher, --export-mesh and --export-vdb apply to "
                      "--surface gaussian only");
   const double probe_A = args.probe_A.value_or(1.4);
-  if (!std::isfinite(probe_A) || probe_A < 0 || probe_A > 100)
-    throw InputError("--probe must be a radius between 0 and 100 A");
-  if (args.threads < 0) throw InputError("--threads must be >= 0");
+  check_probe_radius_A(probe_A, "--probe");
   const auto limit = limit_threads(args.threads);
-  std::optional<RadiiTable> table;
-  if (args.radii != "protor" && args.radii != "bondi") table = load_radii_table(args.radii);
-  LoadOptions opt;
-  opt.model = args.model;
-  Structure s = load_structure(args.path, opt);
-  std::vector<uint8_t> mask = evaluate_selection(s, args.selection);
-  AtomRadii radii = args.radii == "protor"  ? assign_protor_radii(s)
-                    : args.radii == "bondi" ? assign_element_radii(s)
-                                            : assign_table_radii(s, *table);
-  std::vector<uint32_t> atoms;
-  std::vector<Vec3d> centers;
-  std::vector<double> r;
-  size_t fallbacks = 0;
-  for (size_t i = 0; i < s.atom_count(); ++i) {
-    if (!mask[i]) continue;
-    atoms.push_back(uint32_t(i));
-    centers.push_back(s.position[i]);
-    r.push_back(radii.radius_A[i]);
-    fallbacks += radii.from_fallback[i];
-  }
-  if (fallbacks > 0)
-    std::fprintf(stderr, "ocular: warning: %zu of %zu selected atoms have fallback radii\n", fallbacks, atoms.size());
-  auto t0 = std::chrono::steady_clock::now();
-  SesArea area = ses_area(centers, r, probe_A);
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Scene scene = area_scene(args, ReprType::Ses, args.radii, probe_A);
+  const Structure& s = *scene.structures[0].data;
+  validate::MeasureOptions mo;
+  mo.per_atom = args.per_atom;
+  const validate::SurfaceMeasure m = validate::measure_surface(scene, 0, mo);
+  const SesArea& area = m.ses;
+  if (m.fallback_radii > 0)
+    std::fprintf(stderr, "ocular: warning: %zu of %zu selected atoms have fallback radii\n", m.fallback_radii,
+                 m.atoms.size());
   if (args.json) {
     nlohmann::json j = {{"structure", args.path}, {"model", args.model},     {"surface", "ses"},
                         {"probe_A", probe_A},     {"radii", args.radii},     {"selection", args.selection},
-                        {"method", "exact"},      {"atoms", atoms.size()},   {"fallback_radii", fallbacks},
-                        {"total_area_A2", area.total_A2}, {"volume_A3", area.volume_A3}, {"time_s", seconds},
+                        {"method", "exact"},      {"atoms", m.atoms.size()}, {"fallback_radii", m.fallback_radii},
+                        {"total_area_A2", m.exact_A2}, {"volume_A3", area.volume_A3}, {"time_s", m.exact_s},
                         {"patches", {{"convex_A2", area.convex_A2}, {"saddle_A2", area.saddle_A2},
                                      {"concave_A2", area.concave_A2}, {"saddles", area.saddle_patches},
                                      {"concave", area.concave_patches}, {"spindle_saddles", area.spindle_saddles},
                                      {"overlapping_probes", area.overlapping_probes},
                                      {"cocircular_probes", area.cocircular_probes},
                                      {"buried_atoms", area.buried_atoms}}}};
-    if (args.per_atom) {
-      nlohmann::json list = nlohmann::json::array();
-      for (size_t k = 0; k < atoms.size(); ++k) {
-        uint32_t i = atoms[k];
-        const Residue& res = s.residues[s.residue[i]];
-        list.push_back({{"index", i}, {"chain", s.chains[size_t(res.chain)].name}, {"resname", res.name},
-                        {"resid", res.seq_num}, {"name", s.atom_name[i]}, {"radius_A", radii.radius_A[i]},
-                        {"area_A2", area.per_atom_A2[k]}});
-      }
-      j["per_atom"] = std::move(list);
-    }
+    if (args.per_atom) j["per_atom"] = per_atom_json(s, m);
     std::printf("%s\n", j.dump().c_str());
     return 0;
   }
   std::printf("structure: %s (model %d)\n", args.path.c_str(), args.model);
   std::printf("surface: ses (solvent-excluded: probe %.4g A rolled over the atom spheres)\n", probe_A);
-  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(args.radii).c_str(), fallbacks);
-  std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), atoms.size(), s.atom_count());
+  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(args.radii).c_str(), m.fallback_radii);
+  std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), m.atoms.size(), m.structure_atoms);
   std::printf("method: exact (Contour-Buildup patches: convex, saddle, concave; double precision)\n");
-  if (args.per_atom) {
-    std::printf("%8s %5s %-5s %6s %-5s %8s %12s\n", "index", "chain", "res", "resid", "name", "radius_A", "area_A2");
-    for (size_t k = 0; k < atoms.size(); ++k) {
-      uint32_t i = atoms[k];
-      const Residue& res = s.residues[s.residue[i]];
-      std::printf("%8u %5s %-5s %6d %-5s %8.3f %12.6f\n", i, s.chains[size_t(res.chain)].name.c_str(),
-                  res.name.c_str(), res.seq_num, s.atom_name[i].c_str(), radii.radius_A[i], area.per_atom_A2[k]);
-    }
-  }
-  if (atoms.empty()) std::printf("note: the selection matches no atoms\n");
+  if (args.per_atom) print_per_atom(s, m);
+  if (m.atoms.empty()) std::printf("note: the selection matches no atoms\n");
   std::printf("patches: convex %.4f, saddle %.4f, concave %.4f A^2; %zu saddles (%zu spindle), %zu concave "
               "(%zu overlapping, %zu cocircular), %zu buried atoms\n",
               area.convex_A2, area.saddle_A2, area.concave_A2, area.saddle_patches, area.spindle_saddles,
               area.concave_patches, area.overlapping_probes, area.cocircular_probes, area.buried_atoms);
-  std::printf("total area: %.6f A^2\n", area.total_A2);
+  std::printf("total area: %.6f A^2\n", m.exact_A2);
   std::printf("volume: %.6f A^3\n", area.volume_A3);
-  std::printf("time: %.4f s\n", seconds);
+  std::printf("time: %.4f s\n", m.exact_s);
   return 0;
 }
 
@@ -287,64 +255,25 @@ int run_area(const AreaArgs& args) {
   const bool sas = args.surface == "sas";
   if (!sas && args.probe_A) throw InputError("--probe applies to --surface sas only (the vdw surface has no probe)");
   const double probe_A = sas ? args.probe_A.value_or(1.4) : 0.0;
-  if (!std::isfinite(probe_A) || probe_A < 0 || probe_A > 100)
-    throw InputError("--probe must be a radius between 0 and 100 A");
-  if (args.threads < 0) throw InputError("--threads must be >= 0");
+  check_probe_radius_A(probe_A, "--probe");
   const auto limit = limit_threads(args.threads);
 
   // The Gaussian surface uses the element radii by default, as `ocular render` does.
-  const std::string radii_set = gaussian && !args.radii_given ? "bondi" : args.radii;
-  std::optional<RadiiTable> table;
-  if (radii_set != "protor" && radii_set != "bondi") table = load_radii_table(radii_set);
+  if (gaussian) return run_gaussian_area(args, args.radii_given ? args.radii : "bondi");
 
-  LoadOptions opt;
-  opt.model = args.model;
-  Structure s = load_structure(args.path, opt);
-  std::vector<uint8_t> mask = evaluate_selection(s, args.selection);
-  AtomRadii radii = radii_set == "protor"  ? assign_protor_radii(s)
-                    : radii_set == "bondi" ? assign_element_radii(s)
-                                           : assign_table_radii(s, *table);
-  if (gaussian) {
-    size_t fallbacks = 0;
-    for (size_t i = 0; i < s.atom_count(); ++i) fallbacks += mask[i] && radii.from_fallback[i];
-    AreaArgs g = args;
-    g.radii = radii_set;
-    return run_gaussian_area(g, s, mask, radii, fallbacks);
-  }
-
-  std::vector<uint32_t> atoms;
-  std::vector<Vec3d> centers;
-  std::vector<double> sphere_r;
-  size_t fallbacks = 0;
-  for (size_t i = 0; i < s.atom_count(); ++i) {
-    if (!mask[i]) continue;
-    atoms.push_back(uint32_t(i));
-    centers.push_back(s.position[i]);
-    sphere_r.push_back(radii.radius_A[i] + probe_A);
-    fallbacks += radii.from_fallback[i];
-  }
-  auto t0 = std::chrono::steady_clock::now();
-  SphereUnionArea area = sphere_union_area(centers, sphere_r);
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Scene scene = area_scene(args, sas ? ReprType::Sas : ReprType::Spacefill, args.radii, probe_A);
+  const Structure& s = *scene.structures[0].data;
+  validate::MeasureOptions mo;
+  mo.per_atom = args.per_atom;
+  const validate::SurfaceMeasure m = validate::measure_surface(scene, 0, mo);
 
   const char* fallback_what = args.radii == "bondi" ? "have no published van der Waals radius (2.0 A used)"
                               : args.radii == "protor"
                                   ? "are not in the ProtOr table (element van der Waals radius used)"
                                   : "are not in the radius table (element van der Waals radius used)";
-  if (fallbacks > 0)
-    std::fprintf(stderr, "ocular: warning: %zu of %zu selected atoms %s\n", fallbacks, atoms.size(), fallback_what);
-
-  auto atom_json = [&](size_t k) {
-    uint32_t i = atoms[k];
-    const Residue& r = s.residues[s.residue[i]];
-    return nlohmann::json{{"index", i},
-                          {"chain", s.chains[size_t(r.chain)].name},
-                          {"resname", r.name},
-                          {"resid", r.seq_num},
-                          {"name", s.atom_name[i]},
-                          {"radius_A", radii.radius_A[i]},
-                          {"area_A2", area.per_sphere_A2[k]}};
-  };
+  if (m.fallback_radii > 0)
+    std::fprintf(stderr, "ocular: warning: %zu of %zu selected atoms %s\n", m.fallback_radii, m.atoms.size(),
+                 fallback_what);
 
   if (args.json) {
     nlohmann::json j = {{"structure", args.path},
@@ -354,15 +283,11 @@ int run_area(const AreaArgs& args) {
                         {"radii", args.radii},
                         {"selection", args.selection},
                         {"method", "exact"},
-                        {"atoms", atoms.size()},
-                        {"fallback_radii", fallbacks},
-                        {"total_area_A2", area.total_A2},
-                        {"time_s", seconds}};
-    if (args.per_atom) {
-      nlohmann::json list = nlohmann::json::array();
-      for (size_t k = 0; k < atoms.size(); ++k) list.push_back(atom_json(k));
-      j["per_atom"] = std::move(list);
-    }
+                        {"atoms", m.atoms.size()},
+                        {"fallback_radii", m.fallback_radii},
+                        {"total_area_A2", m.exact_A2},
+                        {"time_s", m.exact_s}};
+    if (args.per_atom) j["per_atom"] = per_atom_json(s, m);
     std::printf("%s\n", j.dump().c_str());
     return 0;
   }
@@ -372,21 +297,13 @@ int run_area(const AreaArgs& args) {
     std::printf("surface: sas (solvent-accessible: atom radius + probe %.4g A)\n", probe_A);
   else
     std::printf("surface: vdw (van der Waals: atom radius, no probe)\n");
-  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(args.radii).c_str(), fallbacks);
-  std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), atoms.size(), s.atom_count());
+  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(args.radii).c_str(), m.fallback_radii);
+  std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), m.atoms.size(), m.structure_atoms);
   std::printf("method: exact (arcs of the exposed cap boundaries, Stokes on each sphere, double precision)\n");
-  if (args.per_atom) {
-    std::printf("%8s %5s %-5s %6s %-5s %8s %12s\n", "index", "chain", "res", "resid", "name", "radius_A", "area_A2");
-    for (size_t k = 0; k < atoms.size(); ++k) {
-      uint32_t i = atoms[k];
-      const Residue& r = s.residues[s.residue[i]];
-      std::printf("%8u %5s %-5s %6d %-5s %8.3f %12.6f\n", i, s.chains[size_t(r.chain)].name.c_str(), r.name.c_str(),
-                  r.seq_num, s.atom_name[i].c_str(), radii.radius_A[i], area.per_sphere_A2[k]);
-    }
-  }
-  if (atoms.empty()) std::printf("note: the selection matches no atoms\n");
-  std::printf("total area: %.6f A^2\n", area.total_A2);
-  std::printf("time: %.4f s\n", seconds);
+  if (args.per_atom) print_per_atom(s, m);
+  if (m.atoms.empty()) std::printf("note: the selection matches no atoms\n");
+  std::printf("total area: %.6f A^2\n", m.exact_A2);
+  std::printf("time: %.4f s\n", m.exact_s);
   return 0;
 }
 

@@ -32,8 +32,8 @@ int run_compare(const CompareArgs& args) {
   Frame a = read_exr(args.a);
   Frame b = read_exr(args.b);
   if (a.width != b.width || a.height != b.height)
-    throw InputError("compare: " + args.a + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) + " but " +
-                     args.b + " is " + std::to_string(b.width) + "x" + std::to_string(b.height));
+    throw InputError("compare: " + args.a + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+                     " but " + args.b + " is " + std::to_string(b.width) + "x" + std::to_string(b.height));
   validate::CompareOptions opt;
   opt.silhouette_band_px = args.band_px;
   opt.z_alpha = args.alpha;

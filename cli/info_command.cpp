@@ -19,7 +19,8 @@ struct InfoArgs {
 
 Runner add_info_command(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
-  CLI::App* cmd = app.add_subcommand("info", "Print atoms, residues, chains, bonds and the bounding box of a structure");
+  CLI::App* cmd =
+      app.add_subcommand("info", "Print atoms, residues, chains, bonds and the bounding box of a structure");
   cmd->add_option("structure", args->path, "Structure file (.pdb/.cif/.ent, optionally .gz)")->required();
   cmd->add_option("--model", args->model, "Model number (1-based)")->capture_default_str();
   return [args] {

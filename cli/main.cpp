@@ -15,7 +15,9 @@ int main(int argc, char** argv) {
   ocular::cli::Runner render = ocular::cli::add_render_command(app);
   ocular::cli::Runner info = ocular::cli::add_info_command(app);
   ocular::cli::Runner compare = ocular::cli::add_compare_command(app);
+#if OCULAR_WITH_RT
   ocular::cli::Runner validate = ocular::cli::add_validate_command(app);
+#endif
   ocular::cli::Runner area = ocular::cli::add_area_command(app);
   try {
     app.parse(argc, argv);
@@ -33,7 +35,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return render();
     if (app.got_subcommand("info")) return info();
     if (app.got_subcommand("compare")) return compare();
+#if OCULAR_WITH_RT
     if (app.got_subcommand("validate")) return validate();
+#endif
     if (app.got_subcommand("area")) return area();
     return 2;
   } catch (const ocular::InputError& e) {

@@ -16,9 +16,10 @@
 #include "common/scene/representation.h"
 #include "common/render/framing.h"
 #include "common/scene/scene_json.h"
-#include "cpu_ref/render/embree_scene.h"
-#include "cpu_ref/render/reference_renderer.h"
+#include "cpu_ref/ref_backend.h"
+#if OCULAR_WITH_RT
 #include "gpu/rt_backend.h"
+#endif
 
 namespace ocular::cli {
 
@@ -67,7 +68,8 @@ Scene make_scene(const RenderArgs& args) {
     if (!args.repr.empty()) {
       ReprType t;
       if (!parse_repr_type(args.repr, &t))
-        throw InputError("--repr '" + args.repr + "': unknown representation (spacefill, sas, sticks, ball-and-stick, gaussian, ses)");
+        throw InputError("--repr '" + args.repr +
+                         "': unknown representation (spacefill, sas, sticks, ball-and-stick, gaussian, ses)");
       scene.representations[0].type = t;
     }
   } else if (ends_with(args.input, ".json")) {
@@ -118,16 +120,17 @@ Scene make_scene(const RenderArgs& args) {
   return scene;
 }
 
-void print_ref_stats(const EmbreeScene& embree, const ReferenceStats& rs) {
+void print_ref_stats(const ref::Stats& rs) {
   std::fprintf(stderr,
                "ocular: stats: backend ref; bvh_build %.4f s; render %.4f s (%d passes, %llu samples, %llu primary "
                "rays, %llu AO rays, %.2f Mrays/s)\n",
-               embree.build_seconds(), rs.render_seconds, rs.passes, (unsigned long long)rs.samples,
+               rs.bvh_build_s, rs.render_seconds, rs.passes, (unsigned long long)rs.samples,
                (unsigned long long)rs.primary_rays, (unsigned long long)rs.ao_rays,
                rs.render_seconds > 0 ? (rs.primary_rays + rs.ao_rays) / rs.render_seconds * 1e-6 : 0.0);
 }
 
-void print_rt_stats(const gpu::RtStats& st) {
+#if OCULAR_WITH_RT
+void print_rt_stats(const rt::Stats& st) {
   std::fprintf(stderr,
                "ocular: stats: backend rt; upload %.4f s; ao_volume %.4f s; geometry %.4f s; ao_pass %.4f s; "
                "shade %.4f s; readback %.4f s; total %.4f s; GL %s%s%s\n",
@@ -137,6 +140,7 @@ void print_rt_stats(const gpu::RtStats& st) {
     std::fprintf(stderr, "ocular: stats: SES Contour-Buildup (OpenCL) %.4f s; %zu convex, %zu saddle, %zu concave patches\n",
                  st.ses_build_s, st.ses_convex, st.ses_tori, st.ses_probes);
 }
+#endif
 
 int run_render(const RenderArgs& args) {
   const bool rt = args.backend == "rt";
@@ -166,10 +170,13 @@ int run_render(const RenderArgs& args) {
   std::string summary;
   char buf[256];
   if (rt) {
-    gpu::RtBackend backend;
-    gpu::RtStats st;
-    const AoMethod method = gpu::realtime_ao_method(scene.ao.method);
-    frame = backend.render(geometry, camera, scene, method, &st);
+#if OCULAR_WITH_RT
+    rt::Backend backend;
+    rt::Stats st;
+    const AoMethod method = rt::realtime_ao_method(scene.ao.method);
+    Scene settings = scene;
+    settings.ao.method = method;
+    frame = backend.render(geometry, camera, settings, scene.render, &st);
     if (args.stats) print_rt_stats(st);
     std::snprintf(buf, sizeof buf, "%zu primitives + %zu Gaussian surface%s (%zu triangles)%s, rt, AO %s, %.3f s",
                   geometry.spheres.size() + geometry.cylinders.size(), geometry.gaussian_surfaces.size(),
@@ -179,25 +186,22 @@ int run_render(const RenderArgs& args) {
                       : (" + " + std::to_string(st.ses_convex + st.ses_tori + st.ses_probes) + " SES patches").c_str(),
                   to_string(method), st.total_s);
     summary = buf;
+#else
+    throw DeviceError("--backend rt: this ocular was built without the real-time backend (OCULAR_WITH_RT=OFF)");
+#endif
   } else {
-    EmbreeDevice device;
-    EmbreeScene embree(device, geometry);
+    ref::Backend backend;
     ProgressBar bar(!args.quiet && ProgressBar::stderr_is_terminal());
-    ReferenceOptions opt;
-    opt.spp = scene.render.spp;
-    opt.ao_rays_per_sample = scene.render.ao_rays_per_sample;
-    opt.target_error = scene.render.target_error;
-    opt.time_budget_s = scene.render.time_budget_s;
-    opt.seed = scene.render.seed;
+    ref::RenderOptions opt;
     opt.interrupter = &bar;
-    ReferenceStats rs;
-    frame = render_reference(embree, camera, scene, opt, &rs);
+    ref::Stats rs;
+    frame = backend.render(geometry, camera, scene, scene.render, &rs, opt);
     bar.finish();
-    if (args.stats) print_ref_stats(embree, rs);
+    if (args.stats) print_ref_stats(rs);
     std::snprintf(buf, sizeof buf, "%zu primitives, %d spp max, AO stderr mean %.4f max %.4f%s, BVH %.3f s, render %.2f s",
-                  embree.primitive_count(), rs.max_spp_taken, rs.ao_stderr_mean, rs.ao_stderr_max,
+                  rs.primitives, rs.max_spp_taken, rs.ao_stderr_mean, rs.ao_stderr_max,
                   rs.stopped_by_time ? ", stopped by time budget" : (rs.converged ? ", target error reached" : ""),
-                  embree.build_seconds(), rs.render_seconds);
+                  rs.bvh_build_s, rs.render_seconds);
     summary = buf;
   }
   // Metadata for tools that read the EXR: the scene that made it.
@@ -222,8 +226,9 @@ int run_render(const RenderArgs& args) {
 Runner add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Render a scene (or a structure file) to a multi-layer EXR and a PNG");
-  cmd->add_option("scene", args->input,
-                  "Scene .json, or a structure file (.pdb/.cif/.ent, optionally .gz); default: embedded crambin (1CRN)");
+  cmd->add_option(
+      "scene", args->input,
+      "Scene .json, or a structure file (.pdb/.cif/.ent, optionally .gz); default: embedded crambin (1CRN)");
   cmd->add_option("-o,--output", args->output, "Output .exr (a .png preview is written beside it) or .png")
       ->capture_default_str();
   cmd->add_option("--backend", args->backend, "Backend: ref (Embree reference) or rt (OpenCL + OpenGL real time)")

@@ -140,21 +140,22 @@ int run_validate(const ValidateArgs& args) {
                                args.methods + ")");
   }
 
-  gpu::RtBackend rt;
+  rt::Backend rt;
   nlohmann::json report;
   report["ocular_version"] = "0.1.0";
   report["created_utc"] = utc_now();
-  report["options"] = {{"image_scale", args.scale},
-                       {"methods", args.methods.empty() ? "scene" : args.methods},
-                       {"target_error", args.target_error ? nlohmann::json(*args.target_error) : nlohmann::json("scene")},
-                       {"max_spp", args.max_spp ? nlohmann::json(*args.max_spp) : nlohmann::json("scene")},
-                       {"seed", args.seed ? nlohmann::json(*args.seed) : nlohmann::json("scene")},
-                       {"threads", args.threads},
-                       {"fault", validate::to_string(opt.fault)},
-                       {"reference_cache", args.reference_cache},
-                       {"areas", !args.no_areas},
-                       {"peer", !args.no_peer},
-                       {"peer_slices", args.peer_slices}};
+  report["options"] = {
+      {"image_scale", args.scale},
+      {"methods", args.methods.empty() ? "scene" : args.methods},
+      {"target_error", args.target_error ? nlohmann::json(*args.target_error) : nlohmann::json("scene")},
+      {"max_spp", args.max_spp ? nlohmann::json(*args.max_spp) : nlohmann::json("scene")},
+      {"seed", args.seed ? nlohmann::json(*args.seed) : nlohmann::json("scene")},
+      {"threads", args.threads},
+      {"fault", validate::to_string(opt.fault)},
+      {"reference_cache", args.reference_cache},
+      {"areas", !args.no_areas},
+      {"peer", !args.no_peer},
+      {"peer_slices", args.peer_slices}};
   report["scenes"] = nlohmann::json::array();
   std::vector<validate::HtmlScene> pages;
   std::vector<std::string> failures;

@@ -6,3 +6,5 @@
 add_subdirectory(exact)
 add_subdirectory(grids)
 add_subdirectory(render)
+add_library(ocular_ref STATIC ref_backend.cpp ${OCULAR_REF_RENDER_SOURCES})
+target_link_libraries(ocular_ref PUBLIC ocular_render ocular_exact embree TBB::tbb)

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 const std::string* kernel_source(const std::string& name);   // nullptr when unknown
 std::vector<std::string> kernel_source_names();
 const std::string* shader_source(const std::string& name);   // nullptr when unknown
 std::vector<std::string> shader_source_names();
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -1,4 +1,5 @@
 #include "gpu/rt_backend.h"
+#include "common/base/math.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,12 +11,13 @@
 #include "gpu/compute/cl_context.h"
 #include "gpu/compute/gaussian_surface_mesher.h"
 #include "gpu/raster/rt_mesh_pass.h"
+#include "gpu/raster/rt_renderer.h"
 #include "gpu/raster/rt_view.h"
 #include "gpu/compute/ses_contour_buildup_cl.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
-struct RtBackend::Impl {
+struct Backend::Impl {
   RtRenderer gl;
   std::unique_ptr<ClContext> cl;
   std::unique_ptr<AoVolumeBuilder> volume_builder;
@@ -39,7 +41,6 @@ namespace {
 // single-atom surface; capped at the cutoff radius), appended after the glyphs in the
 // order of the surfaces' atoms: the order of RtMeshInput::proxies.
 void add_gaussian_proxies(const SceneGeometry& g, SceneGeometry* out, std::vector<PrimitiveVolume>* proxies) {
-  constexpr double kPi = 3.14159265358979323846;
   for (const GaussianSurfacePrim& s : g.gaussian_surfaces)
     for (const GaussianAtom& a : s.atoms) {
       const double r = std::min(single_atom_isosurface_radius_A(a.alpha_A, s.isovalue), s.cutoff_sigmas * a.alpha_A);
@@ -52,7 +53,6 @@ void add_gaussian_proxies(const SceneGeometry& g, SceneGeometry* out, std::vecto
 // SES atoms enter the object-space AO as their van der Waals spheres, after the Gaussian
 // atoms, in the order of the surfaces' atoms (RtMeshInput::SesItem::proxy_base).
 void add_ses_proxies(const SceneGeometry& g, SceneGeometry* out, std::vector<PrimitiveVolume>* proxies) {
-  constexpr double kPi = 3.14159265358979323846;
   for (const SesSurfacePrim& s : g.ses_surfaces)
     for (const SesAtom& a : s.atoms) {
       const double r = std::isfinite(a.radius_A) && a.radius_A > 0 ? a.radius_A : 0.0;
@@ -63,17 +63,16 @@ void add_ses_proxies(const SceneGeometry& g, SceneGeometry* out, std::vector<Pri
 
 }  // namespace
 
-RtBackend::RtBackend() : impl_(std::make_unique<Impl>()) {}
-RtBackend::~RtBackend() = default;
+Backend::Backend() : impl_(std::make_unique<Impl>()) {}
+Backend::~Backend() = default;
 
 AoMethod realtime_ao_method(AoMethod m) { return m == AoMethod::Ray ? AoMethod::Object : m; }
 
-Frame RtBackend::render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, AoMethod method,
-                        RtStats* stats) {
+Frame Backend::render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, const RenderSpec&,
+                      Stats* stats) {
+  const AoMethod method = settings.ao.method;
   if (method == AoMethod::Ray)
     throw InputError("the real-time backend has no ray-traced AO: use --ao object|screen|darkening|none");
-  if (!geometry.meshes.empty())
-    throw InputError("the real-time backend draws the meshes of Gaussian surfaces it builds, not explicit meshes");
   const auto t0 = std::chrono::steady_clock::now();
   Impl& I = *impl_;
   // Gaussian surfaces: OpenCL density map + marching cubes, one mesh per surface (the
@@ -170,11 +169,19 @@ Frame RtBackend::render(const SceneGeometry& geometry, const Camera& camera, con
       tori += b.tori.size();
       probes += b.probes.size();
     }
-    f.metadata["ocular:ses_surface"] = "rt: OpenCL Contour-Buildup + GLSL ray casting (float), " +
-                                       std::to_string(tori) + " saddle arcs, " + std::to_string(probes) +
-                                       " concave patches, probe=" + std::to_string(geometry.ses_surfaces[0].probe_A) + "A";
+    f.metadata["ocular:ses_surface"] =
+        "rt: OpenCL Contour-Buildup + GLSL ray casting (float), " + std::to_string(tori) + " saddle arcs, " +
+        std::to_string(probes) + " concave patches, probe=" + std::to_string(geometry.ses_surfaces[0].probe_A) + "A";
   }
   return f;
 }
 
-}  // namespace ocular::gpu
+TriangleMesh gaussian_surface_mesh(const GaussianSurfacePrim& surface, GaussianMeshTimings* timings) {
+  ClContext cl;
+  GaussianSurfaceMesher m(cl);
+  GaussianSurfaceMesh r = m.build(surface);
+  if (timings) *timings = {r.stats.layout, r.stats.density_s, r.stats.mc_s};
+  return std::move(r.mesh);
+}
+
+}  // namespace ocular::rt

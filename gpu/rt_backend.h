@@ -1,26 +1,37 @@
-// The real-time backend as one call: the OpenCL density volume (object-space AO only)
-// and the OpenGL renderer, created once and reused across frames.
+// The real-time backend ("rt") as one door: the shared geometry, a camera, the scene's
+// settings and one RenderSpec in, a Frame out, like the reference (cpu_ref/ref_backend.h).
+// OpenCL (object-space AO volume, Gaussian density + marching cubes, SES Contour-Buildup)
+// and OpenGL 4.5 through EGL (glyph ray casting, AO passes, shading); the contexts are
+// created once and reused across frames. Nothing outside gpu/ includes its internals
+// (gpu/layout/, gpu/compute/, gpu/raster/), and this header pulls in neither OpenCL nor GL.
 #pragma once
+#include <cstddef>
 #include <memory>
 
+#include "common/base/triangle_mesh.h"
 #include "common/render/camera.h"
 #include "common/render/frame.h"
+#include "common/scene/gaussian_surface.h"
 #include "common/scene/geometry.h"
 #include "common/scene/scene.h"
-#include "gpu/raster/rt_renderer.h"
+#include "gpu/layout/rt_stats.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
-class RtBackend {
+using Stats = RtStats;
+
+class Backend {
  public:
-  RtBackend();  // the EGL/GL context; OpenCL only when object-space AO is first asked for
-  ~RtBackend();
-  RtBackend(const RtBackend&) = delete;
-  RtBackend& operator=(const RtBackend&) = delete;
+  Backend();  // the EGL/GL context; OpenCL only when a frame first needs it
+  ~Backend();
+  Backend(const Backend&) = delete;
+  Backend& operator=(const Backend&) = delete;
 
-  // `method`: Object, Screen, Darkening or None (Ray is the reference's: InputError).
-  Frame render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, AoMethod method,
-               RtStats* stats = nullptr);
+  // The AO method is settings.ao.method: Object, Screen, Darkening or None (Ray is the
+  // reference's: InputError; realtime_ao_method maps it). `spec` is the same RenderSpec
+  // the reference takes; rt renders one frame and uses none of its fields yet.
+  Frame render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, const RenderSpec& spec,
+               Stats* stats = nullptr);
 
  private:
   struct Impl;
@@ -31,4 +42,15 @@ class RtBackend {
 // object-space AO for `ray` (the reference's own, which rt cannot do).
 AoMethod realtime_ao_method(AoMethod m);
 
-}  // namespace ocular::gpu
+// rt's Gaussian surface as a mesh, for the area command, mesh export and the validation
+// harness: the OpenCL density map and marching cubes on the surface's DensityGridLayout,
+// vertices welded, with colors and atom ids. Creates an OpenCL context
+// (OCULAR_CL_DEVICE honoured); DeviceError without OpenCL, InputError for a bad surface.
+struct GaussianMeshTimings {
+  DensityGridLayout layout;  // the grid sampled
+  double density_s = 0;      // density map: host setup + kernel
+  double mc_s = 0;           // marching cubes: device steps + readback + weld
+};
+TriangleMesh gaussian_surface_mesh(const GaussianSurfacePrim& surface, GaussianMeshTimings* timings = nullptr);
+
+}  // namespace ocular::rt

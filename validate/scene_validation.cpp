@@ -1,4 +1,6 @@
 #include "validate/scene_validation.h"
+#include "common/base/math.h"
+#include "common/base/timer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,10 +9,9 @@
 
 #include "common/base/error.h"
 #include "common/scene/representation.h"
-#include "common/render/framing.h"
 #include "common/scene/scene_json.h"
-#include "cpu_ref/render/embree_scene.h"
-#include "cpu_ref/render/reference_renderer.h"
+#include "common/render/framing.h"
+#include "cpu_ref/ref_backend.h"
 #include "validate/report/aov_images.h"
 #include "validate/metrics/expectations.h"
 #include "validate/metrics/flip.h"
@@ -18,16 +19,13 @@
 #include "validate/report/metrics_json.h"
 #include "validate/report/png_data_uri.h"
 #include "validate/reference_cache.h"
-#include "gpu/compute/gaussian_surface_mesher.h"
 
 namespace ocular::validate {
 
 namespace {
 
 using Json = nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 int scaled(int n, double s) { return std::max(16, int(std::lround(n * s))); }
 
@@ -38,13 +36,13 @@ Camera shifted_camera(const Camera& c, const SceneGeometry& g, double pixels) {
   const double dist = std::max(1e-3, dot(center - c.eye(), c.forward()));
   const double px_A = c.projection() == Projection::Orthographic
                           ? c.ortho_height_A() / c.height()
-                          : 2 * dist * std::tan(c.fov_deg() * 3.14159265358979323846 / 360) / c.height();
+                          : 2 * dist * std::tan(c.fov_deg() * kPi / 360) / c.height();
   const Vec3d shift = c.right() * (pixels * px_A);
   return Camera(c.projection(), c.eye() + shift, c.eye() + c.forward() * dist + shift, c.up(), c.fov_deg(),
                 c.ortho_height_A(), c.width(), c.height());
 }
 
-Json rt_stats_json(const gpu::RtStats& st, double first_frame_s) {
+Json rt_stats_json(const rt::Stats& st, double first_frame_s) {
   return {{"first_frame_s", first_frame_s}, {"upload_s", st.upload_s},     {"ao_volume_s", st.ao_volume_s},
           {"geometry_s", st.geometry_s},    {"ao_pass_s", st.ao_pass_s},   {"shade_s", st.shade_s},
           {"readback_s", st.readback_s},    {"total_s", st.total_s},       {"gl_renderer", st.gl_renderer},
@@ -83,7 +81,8 @@ double finite_max(const std::vector<float>& v) {
   return m;
 }
 
-std::vector<HtmlFigure> heat_maps(const Frame& ref, const Frame& test, const DifferenceMaps& d, const FlipResult& flip) {
+std::vector<HtmlFigure> heat_maps(const Frame& ref, const Frame& test, const DifferenceMaps& d,
+                                  const FlipResult& flip) {
   std::vector<HtmlFigure> out;
   const int w = d.width, h = d.height;
   if (!d.ao_diff.empty())
@@ -118,26 +117,25 @@ Json geometry_metrics(const ImageMetrics& m) {
 // rt against that image is the rasterizer's error alone (same triangles), and that image
 // against the exact level set is the mesh's (discretization) error alone.
 Json mesh_decomposition(const SceneGeometry& geometry, const Camera& camera, const Camera& rt_camera,
-                        const Scene& scene, const Frame& ref_exact, gpu::RtBackend& rt) {
+                        const Scene& scene, const Frame& ref_exact, rt::Backend& rt) {
   const auto t0 = Clock::now();
   SceneGeometry mg;
   mg.spheres = geometry.spheres;
   mg.cylinders = geometry.cylinders;
+  ref::RenderOptions with_meshes;
   size_t triangles = 0;
   for (const GaussianSurfacePrim& s : geometry.gaussian_surfaces) {
-    mg.meshes.push_back(gpu::gaussian_surface_mesh(s));
-    triangles += mg.meshes.back().triangle_count();
+    with_meshes.meshes.push_back(rt::gaussian_surface_mesh(s));
+    triangles += with_meshes.meshes.back().triangle_count();
   }
-  EmbreeDevice device;
-  EmbreeScene embree(device, mg);
   Scene flat = scene;
   flat.ao.method = AoMethod::None;
-  ReferenceOptions o;
+  RenderSpec o;
   o.spp = 1;
   o.min_spp = 1;
   o.ao_rays_per_sample = 1;
-  const Frame ref_mesh = render_reference(embree, camera, flat, o);
-  const Frame rt_flat = rt.render(geometry, rt_camera, scene, AoMethod::None);
+  const Frame ref_mesh = ref::Backend().render(mg, camera, flat, o, nullptr, with_meshes);
+  const Frame rt_flat = rt.render(geometry, rt_camera, flat, scene.render);
   return {{"triangles", triangles},
           {"rt_vs_ref_mesh", geometry_metrics(compare_frames(ref_mesh, rt_flat))},
           {"ref_mesh_vs_exact", geometry_metrics(compare_frames(ref_exact, ref_mesh))},
@@ -166,7 +164,7 @@ const char* to_string(Fault f) {
 }
 
 SceneValidation validate_scene(Scene scene, const std::string& name, const std::string& source,
-                               const ValidationOptions& opt, gpu::RtBackend& rt) {
+                               const ValidationOptions& opt, rt::Backend& rt) {
   const ValidationSpec& spec = scene.validation;
   if (!(opt.image_scale > 0 && opt.image_scale <= 16)) throw InputError("validate: image scale must be in (0, 16]");
   scene.image.width = scaled(scene.image.width, opt.image_scale);
@@ -184,13 +182,11 @@ SceneValidation validate_scene(Scene scene, const std::string& name, const std::
   const Camera camera = make_camera(scene, geometry);
 
   // Reference: Monte-Carlo AO until the target standard error or the sample budget.
-  ReferenceOptions ro;
-  ro.target_error = opt.target_error.value_or(spec.ref_target_error);
-  ro.spp = opt.max_spp.value_or(spec.ref_max_spp);
-  ro.ao_rays_per_sample = spec.ref_ao_rays_per_sample;
+  RenderSpec ro = spec.reference;
+  if (opt.target_error) ro.target_error = *opt.target_error;
+  if (opt.max_spp) ro.spp = *opt.max_spp;
   ro.time_budget_s = scene.render.time_budget_s;
   ro.seed = scene.render.seed;
-  ro.interrupter = opt.interrupter;
   if (ro.spp < 1) throw InputError("validate: the reference sample budget must be at least 1");
   ro.min_spp = std::min(ro.min_spp, ro.spp);
   Scene ref_scene = scene;
@@ -212,12 +208,12 @@ SceneValidation validate_scene(Scene scene, const std::string& name, const std::
     ref_stats["cached"] = true;
   } else {
     const auto t_ref = Clock::now();
-    EmbreeDevice device;
-    EmbreeScene embree(device, geometry);
-    ReferenceStats rs;
-    ref = render_reference(embree, camera, ref_scene, ro, &rs);
+    ref::Stats rs;
+    ref::RenderOptions ref_options;
+    ref_options.interrupter = opt.interrupter;
+    ref = ref::Backend().render(geometry, camera, ref_scene, ro, &rs, ref_options);
     ref_stats = {{"time_s", seconds_since(t_ref)},
-                 {"bvh_build_s", embree.build_seconds()},
+                 {"bvh_build_s", rs.bvh_build_s},
                  {"render_s", rs.render_seconds},
                  {"target_error", ro.target_error},
                  {"max_spp", ro.spp},
@@ -257,12 +253,14 @@ SceneValidation validate_scene(Scene scene, const std::string& name, const std::
     const AoMethod rendered = opt.fault == Fault::AoOne ? AoMethod::None : method;
     // The first frame pays for buffers, shader warm-up and (object AO) the OpenCL
     // program; the timing reported is the second, steady-state frame.
-    gpu::RtStats first, st;
+    rt::Stats first, st;
+    Scene rt_scene = scene;
+    rt_scene.ao.method = rendered;
     const auto t_first = Clock::now();
-    rt.render(geometry, rt_camera, scene, rendered, &first);
+    rt.render(geometry, rt_camera, rt_scene, scene.render, &first);
     const double first_frame_s = seconds_since(t_first);
     const auto t_rt = Clock::now();
-    const Frame test = rt.render(geometry, rt_camera, scene, rendered, &st);
+    const Frame test = rt.render(geometry, rt_camera, rt_scene, scene.render, &st);
     const double time_rt_s = seconds_since(t_rt);
 
     const ImageMetrics m = compare_frames(ref, test, copt);

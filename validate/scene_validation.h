@@ -52,6 +52,6 @@ struct SceneValidation {
 // across scenes. Throws InputError for scenes that cannot be validated (nothing
 // covered, an empty method list after filtering).
 SceneValidation validate_scene(Scene scene, const std::string& name, const std::string& source,
-                               const ValidationOptions& options, gpu::RtBackend& rt);
+                               const ValidationOptions& options, rt::Backend& rt);
 
 }  // namespace ocular::validate

@@ -183,7 +183,8 @@ RadiiTable parse_radii_table(const std::string& text, const std::string& name_fo
     else
       t.exact_[key] = r;
   }
-  if (t.size() == 0) throw InputError(name_for_messages + ": no radius entries (expected lines 'RESNAME ATOMNAME RADIUS')");
+  if (t.size() == 0)
+    throw InputError(name_for_messages + ": no radius entries (expected lines 'RESNAME ATOMNAME RADIUS')");
   return t;
 }
 

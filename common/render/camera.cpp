@@ -1,4 +1,5 @@
 #include "common/render/camera.h"
+#include "common/base/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,6 @@
 namespace ocular {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 Camera::Camera(Projection projection, const Vec3d& eye, const Vec3d& target, const Vec3d& up,

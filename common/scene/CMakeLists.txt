@@ -8,6 +8,7 @@ add_library(ocular_scene STATIC
   representation.cpp
   scene.cpp
   scene_json.cpp
+  value_checks.cpp
   strict_json.cpp
 )
 target_link_libraries(ocular_scene PUBLIC ocular_chem TBB::tbb PRIVATE nlohmann_json::nlohmann_json ocular_scenes_embedded)

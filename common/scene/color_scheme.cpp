@@ -78,7 +78,8 @@ std::vector<Rgb> atom_colors(const Structure& s, const std::vector<uint8_t>& mas
         if (std::isnan(hi)) hi = mx;
       }
       double span = hi > lo ? hi - lo : 1.0;
-      for (size_t i = 0; i < n; ++i) out[i] = lerp(spec.low, spec.high, std::clamp((s.b_factor[i] - lo) / span, 0.0, 1.0));
+      for (size_t i = 0; i < n; ++i)
+        out[i] = lerp(spec.low, spec.high, std::clamp((s.b_factor[i] - lo) / span, 0.0, 1.0));
       break;
     }
   }

@@ -7,7 +7,6 @@
 #include "common/base/color.h"
 #include "common/scene/gaussian_surface.h"
 #include "common/scene/ses_surface.h"
-#include "common/base/triangle_mesh.h"
 #include "common/base/vec3.h"
 
 namespace ocular {
@@ -34,13 +33,10 @@ struct SceneGeometry {
   std::vector<CylinderPrim> cylinders;
   std::vector<GaussianSurfacePrim> gaussian_surfaces;  // one per "gaussian" representation
   std::vector<SesSurfacePrim> ses_surfaces;            // one per "ses" representation
-  // Explicit triangle meshes. No representation makes them: the validation harness gives
-  // the reference the real-time backend's own mesh of a Gaussian surface, to tell the
-  // mesh's error (discretization) from the rasterizer's.
-  std::vector<TriangleMesh> meshes;
 
-  bool empty() const { return spheres.empty() && cylinders.empty() && gaussian_surfaces.empty() && ses_surfaces.empty() &&
-                                meshes.empty(); }
+  bool empty() const {
+    return spheres.empty() && cylinders.empty() && gaussian_surfaces.empty() && ses_surfaces.empty();
+  }
   // Bounds of everything drawn; a Gaussian surface contributes its atoms' cutoff spheres.
   Bounds3d bounds() const {
     Bounds3d b;
@@ -48,8 +44,6 @@ struct SceneGeometry {
     for (const auto& c : cylinders) { b.add_sphere(c.p0, c.radius); b.add_sphere(c.p1, c.radius); }
     for (const auto& g : gaussian_surfaces) b.add(g.bounds());
     for (const auto& s : ses_surfaces) b.add(s.bounds());
-    for (const auto& m : meshes)
-      for (size_t v = 0; v < m.vertex_count(); ++v) b.add(m.world_position(v));
     return b;
   }
 };

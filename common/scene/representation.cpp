@@ -5,7 +5,9 @@
 #include <memory>
 
 #include "common/chem/bonds.h"
+#include "common/chem/protor_radii.h"
 #include "common/scene/color_scheme.h"
+#include "common/scene/value_checks.h"
 #include "common/base/error.h"
 #include "common/chem/selection.h"
 #include "common/chem/structure_io.h"
@@ -37,6 +39,25 @@ void add_sticks(const Structure& s, const std::vector<Bond>& bonds, const std::v
 }
 
 }  // namespace
+
+std::vector<double> representation_radii_A(const Representation& rep, const Structure& s, const std::string& base_dir,
+                                           std::vector<uint8_t>* fallback) {
+  if (rep.radii == "element") {
+    if (fallback) *fallback = std::vector<uint8_t>(s.atom_count(), 0);
+    return std::vector<double>(s.vdw_radius_A.begin(), s.vdw_radius_A.end());
+  }
+  AtomRadii a;
+  if (rep.radii == "protor") {
+    a = assign_protor_radii(s);
+  } else if (rep.radii == "bondi") {
+    a = assign_element_radii(s);
+  } else {
+    const bool absolute = !rep.radii.empty() && rep.radii[0] == '/';
+    a = assign_table_radii(s, load_radii_table(absolute || base_dir.empty() ? rep.radii : base_dir + "/" + rep.radii));
+  }
+  if (fallback) *fallback = std::move(a.from_fallback);
+  return std::move(a.radius_A);
+}
 
 std::vector<int32_t> atom_id_offsets(const Scene& scene) {
   std::vector<int32_t> off(scene.structures.size() + 1, 0);
@@ -80,6 +101,7 @@ SceneGeometry build_geometry(const Scene& scene, GeometryStats* stats) {
       continue;
     }
     const std::vector<Rgb> colors = atom_colors(s, mask, rep.color);
+    const std::vector<double> vdw = representation_radii_A(rep, s, scene.base_dir);
     const int32_t id0 = offsets[size_t(rep.structure)];
 
     switch (rep.type) {
@@ -88,12 +110,11 @@ SceneGeometry build_geometry(const Scene& scene, GeometryStats* stats) {
         check_positive(rep.radius_scale, "radius_scale", r);
         double probe = 0;
         if (rep.type == ReprType::Sas) {
-          if (!(rep.probe_radius_A >= 0) || !std::isfinite(rep.probe_radius_A))
-            throw InputError("representation " + std::to_string(r) + ": probe_radius_A must be >= 0 and finite");
+          check_probe_radius_A(rep.probe_radius_A, "representation " + std::to_string(r) + ": probe_radius_A");
           probe = rep.probe_radius_A;
         }
         for (size_t i = 0; i < s.atom_count(); ++i)
-          if (mask[i]) g.spheres.push_back({s.position[i], rep.radius_scale * s.vdw_radius_A[i] + probe, colors[i],
+          if (mask[i]) g.spheres.push_back({s.position[i], rep.radius_scale * vdw[i] + probe, colors[i],
                                             id0 + int32_t(i)});
         break;
       }
@@ -120,7 +141,7 @@ SceneGeometry build_geometry(const Scene& scene, GeometryStats* stats) {
           for (size_t i = 0; i < s.atom_count(); ++i)
             if (mask[i]) {
               // A ball never thinner than the stick, so it always closes the stick ends.
-              double radius = std::max(rep.ball_scale * s.vdw_radius_A[i], rep.stick_radius_A);
+              double radius = std::max(rep.ball_scale * vdw[i], rep.stick_radius_A);
               g.spheres.push_back({s.position[i], radius, colors[i], id0 + int32_t(i)});
             }
         }
@@ -142,18 +163,17 @@ SceneGeometry build_geometry(const Scene& scene, GeometryStats* stats) {
         surf.grid_spacing_A = rep.grid_spacing_A;
         surf.cutoff_sigmas = rep.cutoff_sigmas;
         for (size_t i = 0; i < s.atom_count(); ++i)
-          if (mask[i]) surf.atoms.push_back({s.position[i], rep.radius_scale * s.vdw_radius_A[i], colors[i], id0 + int32_t(i)});
+          if (mask[i]) surf.atoms.push_back({s.position[i], rep.radius_scale * vdw[i], colors[i], id0 + int32_t(i)});
         g.gaussian_surfaces.push_back(std::move(surf));
         break;
       }
       case ReprType::Ses: {
         check_positive(rep.radius_scale, "radius_scale", r);
-        if (!(rep.probe_radius_A >= 0) || !std::isfinite(rep.probe_radius_A))
-          throw InputError("representation " + std::to_string(r) + ": probe_radius_A must be >= 0 and finite");
+        check_probe_radius_A(rep.probe_radius_A, "representation " + std::to_string(r) + ": probe_radius_A");
         SesSurfacePrim surf;
         surf.probe_A = rep.probe_radius_A;
         for (size_t i = 0; i < s.atom_count(); ++i)
-          if (mask[i]) surf.atoms.push_back({s.position[i], rep.radius_scale * s.vdw_radius_A[i], colors[i], id0 + int32_t(i)});
+          if (mask[i]) surf.atoms.push_back({s.position[i], rep.radius_scale * vdw[i], colors[i], id0 + int32_t(i)});
         if (!surf.atoms.empty()) g.ses_surfaces.push_back(std::move(surf));
         break;
       }

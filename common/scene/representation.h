@@ -24,6 +24,13 @@ void load_scene_structures(Scene& scene);
 // before it in Scene::structures. Throws InputError for a bad selection or parameter.
 SceneGeometry build_geometry(const Scene& scene, GeometryStats* stats = nullptr);
 
+// The van der Waals radius (A) of every atom of `s` under the representation's radius set
+// (Representation::radii; a radius file is read relative to `base_dir` unless absolute),
+// before radius_scale. `fallback` (optional) gets 1 where the element radius stood in.
+// InputError for an unknown set or an unreadable radius file.
+std::vector<double> representation_radii_A(const Representation& rep, const Structure& s, const std::string& base_dir,
+                                           std::vector<uint8_t>* fallback = nullptr);
+
 // Global atom id offset of each structure (size structures + 1).
 std::vector<int32_t> atom_id_offsets(const Scene& scene);
 

@@ -49,6 +49,11 @@ struct Representation {
   int structure = 0;               // index into Scene::structures
   std::string selection = "all";   // selection.h language
   ColorSpec color;
+  // The van der Waals radius of each atom: "element" (the structure's element radii,
+  // common/chem/element_data.h), "protor" (ProtOr, FreeSASA's default), "bondi" (element
+  // radii to the table's 0.01 A) or a radius file (common/chem/protor_radii.h formats;
+  // relative to the scene's folder).
+  std::string radii = "element";
   double radius_scale = 1.0;       // spacefill/SAS sphere = scale * vdW (+ probe)
   double probe_radius_A = 1.4;     // SAS, SES
   double stick_radius_A = 0.2;     // sticks, ball-and-stick
@@ -113,12 +118,17 @@ struct AoSpec {
   double darkening_sigma_px = 8.0;
 };
 
+// How long a render runs: the one set of render settings both backends take
+// (cpu_ref/ref_backend.h, gpu/rt_backend.h; rt renders one frame and uses none of them
+// yet). The validation harness's reference budget is a second RenderSpec
+// (ValidationSpec::reference).
 struct RenderSpec {
   int spp = 16;                    // samples per pixel cap (jittered primary rays)
   int ao_rays_per_sample = 4;      // AO rays from each sample's hit: AO samples/pixel = spp * this
   double target_error = 0.0;       // stop when every covered pixel's AO stderr <= this (0: off)
   double time_budget_s = 0.0;      // stop after this much time (0: off)
   uint64_t seed = 0;
+  int min_spp = 16;                // samples before a pixel may be judged converged (capped at spp)
 };
 
 // AOV layers beyond color (R G B A, always written). Defaults: all.
@@ -151,10 +161,10 @@ struct ValidationSpec {
   // Real-time AO methods compared with the reference (each rendered by `rt`).
   std::vector<AoMethod> ao_methods{AoMethod::Object, AoMethod::Screen, AoMethod::Darkening, AoMethod::None};
   // Reference: progressive passes until every covered pixel's AO standard error is at
-  // most target_error, or max_spp samples per pixel, whichever comes first.
-  double ref_target_error = 0.02;
-  int ref_max_spp = 1024;
-  int ref_ao_rays_per_sample = 8;
+  // most reference.target_error, or reference.spp samples per pixel (the scene's
+  // "validate.reference.max_spp"), whichever comes first. Its seed and time budget are
+  // the scene's (Scene::render).
+  RenderSpec reference{/*spp=*/1024, /*ao_rays_per_sample=*/8, /*target_error=*/0.02};
   // Comparison (validate/metrics/image_metrics.h CompareOptions).
   int silhouette_band_px = 1;
   double z_alpha = 0.01;

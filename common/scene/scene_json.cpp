@@ -15,6 +15,7 @@
 #include "common/base/error.h"
 #include "common/scene/metric_names.h"
 #include "common/scene/strict_json.h"
+#include "common/scene/value_checks.h"
 
 namespace ocular {
 
@@ -94,7 +95,7 @@ ColorSpec parse_color(const Node& n) {
 }
 
 Representation parse_representation(const Node& n, size_t structure_count) {
-  check_keys(n, {"type", "structure", "selection", "color", "radius_scale", "probe_radius_A",
+  check_keys(n, {"type", "structure", "selection", "color", "radii", "radius_scale", "probe_radius_A",
                  "stick_radius_A", "ball_scale", "isovalue", "grid_spacing_A", "cutoff_sigmas"});
   Representation r;
   parse_repr_type(REPR_NAMES[get_choice(required(n, "type"), REPR_NAMES, "representation type")], &r.type);
@@ -109,8 +110,12 @@ Representation parse_representation(const Node& n, size_t structure_count) {
   }
   if (auto c = opt(n, "selection")) r.selection = get_nonempty_string(*c);
   if (auto c = opt(n, "color")) r.color = parse_color(*c);
+  if (auto c = opt(n, "radii")) r.radii = get_nonempty_string(*c);  // a radius file is resolved when loaded
   if (auto c = opt(n, "radius_scale")) r.radius_scale = get_positive(*c);
-  if (auto c = opt(n, "probe_radius_A")) r.probe_radius_A = get_at_least(*c, 0);
+  if (auto c = opt(n, "probe_radius_A")) {
+    r.probe_radius_A = get_number(*c);
+    if (auto problem = probe_radius_problem(r.probe_radius_A)) c->fail(*problem);
+  }
   if (auto c = opt(n, "stick_radius_A")) r.stick_radius_A = get_positive(*c);
   if (auto c = opt(n, "ball_scale")) r.ball_scale = get_positive(*c);
   if (auto c = opt(n, "isovalue")) r.isovalue = get_number(*c);  // <= 0 or too high: an empty surface, stated
@@ -256,9 +261,9 @@ ValidationSpec parse_validation(const Node& n) {
   }
   if (auto c = opt(n, "reference")) {
     check_keys(*c, {"target_error", "max_spp", "ao_rays_per_sample"});
-    if (auto k = opt(*c, "target_error")) v.ref_target_error = get_at_least(*k, 0);
-    if (auto k = opt(*c, "max_spp")) v.ref_max_spp = int(get_integer(*k, 1, 1 << 20));
-    if (auto k = opt(*c, "ao_rays_per_sample")) v.ref_ao_rays_per_sample = int(get_integer(*k, 1, 4096));
+    if (auto k = opt(*c, "target_error")) v.reference.target_error = get_at_least(*k, 0);
+    if (auto k = opt(*c, "max_spp")) v.reference.spp = int(get_integer(*k, 1, 1 << 20));
+    if (auto k = opt(*c, "ao_rays_per_sample")) v.reference.ao_rays_per_sample = int(get_integer(*k, 1, 4096));
   }
   if (auto c = opt(n, "compare")) {
     check_keys(*c, {"silhouette_band_px", "z_alpha"});
@@ -291,8 +296,8 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
                        const std::string& base_dir) {
   const Json root = parse_text(text, file_for_messages);
   const Node n{root, "$", file_for_messages};
-  check_keys(
-      n, {"structures", "representations", "camera", "lights", "material", "image", "ao", "render", "aovs", "validate"});
+  check_keys(n, {"structures", "representations", "camera", "lights", "material", "image", "ao", "render", "aovs",
+                 "validate"});
   Scene s;
   s.base_dir = absolute_dir(base_dir);
 
@@ -392,6 +397,8 @@ std::string scene_to_json(const Scene& s) {
                                     {"isovalue", r.isovalue},
                                     {"grid_spacing_A", r.grid_spacing_A},
                                     {"cutoff_sigmas", r.cutoff_sigmas}});
+    // Written only when set, so that scenes without it keep their text (and reference-cache keys).
+    if (r.radii != "element") j["representations"].back()["radii"] = r.radii;
   }
   const CameraSpec& c = s.camera;
   Json cam;
@@ -446,9 +453,9 @@ std::string scene_to_json(const Scene& s) {
   if (!v.name.empty()) val["name"] = v.name;
   val["ao_methods"] = Json::array();
   for (AoMethod m : v.ao_methods) val["ao_methods"].push_back(to_string(m));
-  val["reference"] = {{"target_error", v.ref_target_error},
-                      {"max_spp", v.ref_max_spp},
-                      {"ao_rays_per_sample", v.ref_ao_rays_per_sample}};
+  val["reference"] = {{"target_error", v.reference.target_error},
+                      {"max_spp", v.reference.spp},
+                      {"ao_rays_per_sample", v.reference.ao_rays_per_sample}};
   val["compare"] = {{"silhouette_band_px", v.silhouette_band_px}, {"z_alpha", v.z_alpha}};
   Json expect = Json::object();
   for (const MetricBound& b : v.expect) {

@@ -1,4 +1,5 @@
 #include "cpu_ref/exact/cap_region.h"
+#include "common/base/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,6 @@ namespace ocular {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2 * kPi;
 constexpr double kParallelCross2 = 1e-24;  // |n_j x n_k|^2 below this: parallel axes
 constexpr double kSameCircle = 1e-12;      // plane offsets closer than this: one circle

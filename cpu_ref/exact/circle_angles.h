@@ -3,11 +3,11 @@
 // the true angle (atan2) is computed only where it is needed (the ends of exposed arcs).
 // Shared by the exact union-of-spheres area and the SES Contour-Buildup.
 #pragma once
+#include "common/base/math.h"
 #include <cmath>
 
 namespace ocular::circle_angles {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2 * kPi;
 
 // An interval of a circle: pseudo-angles start in [0, 4), end <= start + 4, and the

@@ -38,7 +38,8 @@ struct PointGrid {
     cell = std::max({cell_size, ext_max / double(1 << 20), 1e-300});
     for (int a = 0; a < 3; ++a) dim[a] = std::max<int64_t>(1, int64_t(std::floor(ext[a] / cell)) + 1);
     std::vector<std::pair<uint64_t, uint32_t>> e(p.size());
-    for (size_t i = 0; i < p.size(); ++i) e[i] = {key(coord(p[i].x, 0), coord(p[i].y, 1), coord(p[i].z, 2)), uint32_t(i)};
+    for (size_t i = 0; i < p.size(); ++i)
+      e[i] = {key(coord(p[i].x, 0), coord(p[i].y, 1), coord(p[i].z, 2)), uint32_t(i)};
     std::sort(e.begin(), e.end());
     keys.resize(e.size());
     ids.resize(e.size());

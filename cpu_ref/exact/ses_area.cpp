@@ -49,7 +49,8 @@ struct MeridianIntegrals {
 
 }  // namespace
 
-SesArea ses_area_from_patches(const SesPatches& P, const std::vector<Vec3d>& centers, const std::vector<double>& radii) {
+SesArea ses_area_from_patches(const SesPatches& P, const std::vector<Vec3d>& centers,
+                              const std::vector<double>& radii) {
   SesArea out;
   const size_t n = centers.size();
   const double p = P.probe_A;

@@ -1,4 +1,5 @@
 #include "cpu_ref/exact/sphere_union_area.h"
+#include "common/base/math.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -16,7 +17,6 @@ namespace ocular {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Scratch {
   std::vector<uint32_t> neighbors;

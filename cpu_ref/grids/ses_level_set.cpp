@@ -1,4 +1,6 @@
 #include "cpu_ref/grids/ses_level_set.h"
+#include "common/base/timer.h"
+#include "common/base/math.h"
 
 #include <openvdb/tools/LevelSetFilter.h>
 #include <openvdb/tools/LevelSetMeasure.h>
@@ -18,9 +20,6 @@ namespace ocular {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // The particle list interface of ParticlesToLevelSet: positions relative to the grid's
 // origin (the rasterization grid has no translation), radius = SAS radius.
@@ -48,11 +47,13 @@ void check_input(const std::vector<Vec3d>& centers, const std::vector<double>& r
                      std::to_string(radii.size()) + " radii");
   if (centers.empty()) throw InputError("SES level set: no atoms");
   for (size_t i = 0; i < centers.size(); ++i) {
-    if (!is_finite(centers[i])) throw InputError("SES level set: atom " + std::to_string(i) + " has a non-finite center");
+    if (!is_finite(centers[i]))
+      throw InputError("SES level set: atom " + std::to_string(i) + " has a non-finite center");
     if (!(radii[i] > 0) || !std::isfinite(radii[i]))
       throw InputError("SES level set: atom " + std::to_string(i) + " has a radius that is not a positive number");
   }
-  if (!(probe >= 0) || !std::isfinite(probe)) throw InputError("SES level set: the probe radius must be >= 0 and finite");
+  if (!(probe >= 0) || !std::isfinite(probe))
+    throw InputError("SES level set: the probe radius must be >= 0 and finite");
   if (!(voxel > 0) || !std::isfinite(voxel)) throw InputError("SES level set: the voxel size must be a positive number");
   if (half_width < 3 || half_width > 64)
     throw InputError("SES level set: the narrow band half width must be 3 to 64 voxels, not " +
@@ -91,7 +92,7 @@ SesLevelSet ses_level_set(const std::vector<Vec3d>& centers, const std::vector<d
   double ball_voxels = 0;
   for (size_t i = 0; i < centers.size(); ++i) {
     const double R = vdw_radii[i] + probe_A + w + h;
-    ball_voxels += 4.0 / 3.0 * M_PI * R * R * R / (h * h * h);
+    ball_voxels += 4.0 / 3.0 * kPi * R * R * R / (h * h * h);
   }
   const double need = std::min(box_voxels, ball_voxels);
   const double max_index = std::max({ext.x, ext.y, ext.z}) / h;

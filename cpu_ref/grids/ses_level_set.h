@@ -1,5 +1,5 @@
 // The Solvent Excluded Surface as an OpenVDB narrow-band level set: an independent
-// cross-check of the analytic SES area and volume (issue 6, item 5), converging toward
+// cross-check of the analytic SES area and volume, converging toward
 // them as the voxel shrinks.
 //
 // Construction (all in OpenVDB, no SES geometry of our own):

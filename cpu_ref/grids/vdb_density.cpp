@@ -1,4 +1,5 @@
 #include "cpu_ref/grids/vdb_density.h"
+#include "common/base/timer.h"
 
 #include <openvdb/io/File.h>
 #include <openvdb/tools/VolumeToMesh.h>
@@ -22,9 +23,6 @@ namespace {
 using Leaf = openvdb::FloatTree::LeafNodeType;
 constexpr int kLeafDim = int(Leaf::DIM);  // 8
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void check_atoms(const GaussianSurfacePrim& s) {
   if (!(s.cutoff_sigmas > 0) || !std::isfinite(s.cutoff_sigmas))

@@ -69,7 +69,8 @@ void record_hit(const RTCIntersectFunctionNArguments* args, double t, const Vec3
 
 EmbreeDevice::EmbreeDevice() {
   device_ = rtcNewDevice(nullptr);
-  if (!device_) throw DeviceError("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+  if (!device_)
+    throw DeviceError("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   rtcSetDeviceErrorFunction(device_, embree_error, nullptr);
 }
 
@@ -77,9 +78,12 @@ EmbreeDevice::~EmbreeDevice() {
   if (device_) rtcReleaseDevice(device_);
 }
 
-EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geometry) {
+EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geometry,
+                         const std::vector<TriangleMesh>& meshes) {
   auto t0 = std::chrono::steady_clock::now();
   Bounds3d b = geometry.bounds();
+  for (const TriangleMesh& m : meshes)
+    for (size_t v = 0; v < m.vertex_count(); ++v) b.add(m.world_position(v));
   shift_ = b.empty() ? Vec3d{0, 0, 0} : b.center();
   if (!b.empty()) {
     Vec3d e = b.extent();
@@ -103,7 +107,9 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geomet
       sphere_id_.push_back(s.atom_id);
       // Pad the float radius by a few ulps so float traversal never culls a hit that
       // the exact double-precision test would report.
-      v[4 * i + 0] = float(ls.c.x); v[4 * i + 1] = float(ls.c.y); v[4 * i + 2] = float(ls.c.z);
+      v[4 * i + 0] = float(ls.c.x);
+      v[4 * i + 1] = float(ls.c.y);
+      v[4 * i + 2] = float(ls.c.z);
       v[4 * i + 3] = float(ls.r * (1 + 1e-6) + 1e-6 * std::max({std::fabs(ls.c.x), std::fabs(ls.c.y), std::fabs(ls.c.z)}));
     }
     rtcCommitGeometry(g);
@@ -160,7 +166,7 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geomet
     ses_geom_ = rtcAttachGeometry(scene_, g);
     rtcReleaseGeometry(g);
   }
-  for (const TriangleMesh& tm : geometry.meshes) {
+  for (const TriangleMesh& tm : meshes) {
     if (tm.triangle_count() == 0) continue;
     for (uint32_t i : tm.indices)
       if (i >= tm.vertex_count()) throw InputError("triangle mesh: a vertex index is out of range");

@@ -4,13 +4,13 @@
 // Gaussian density surfaces are user geometry (one primitive per surface) whose callbacks
 // run the exact root finder of cpu_ref/exact/gaussian_implicit.h (double precision, guaranteed
 // first crossing); their hits carry the analytic normal, the density-weighted color and
-// the dominant atom. Triangle meshes (SceneGeometry::meshes) are Embree triangles; their
+// the dominant atom. Triangle meshes (given beside the geometry) are Embree triangles; their
 // hits are recomputed in double precision, with the vertex normals, colors interpolated
 // and the atom of the nearest vertex. Solvent excluded surfaces are user geometry with one
-// primitive per patch (cpu_ref/render/ses_patch_geometry.h: exact double-precision patch tests). Every reported hit is recomputed in double precision on the winning primitive, so t,
-// the position and the normal are exact (to double rounding), not Embree's float.
-// Geometry is stored relative to the center of its bounds (camera-relative numerics):
-// a molecule 1e5 A from the origin renders like one at the origin.
+// primitive per patch (cpu_ref/render/ses_patch_geometry.h: exact double-precision patch tests). Every reported hit is
+// recomputed in double precision on the winning primitive, so t, the position and the normal are exact (to double
+// rounding), not Embree's float. Geometry is stored relative to the center of its bounds (camera-relative numerics): a
+// molecule 1e5 A from the origin renders like one at the origin.
 #pragma once
 #include <embree3/rtcore.h>
 
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "common/render/camera.h"
+#include "common/base/triangle_mesh.h"
 #include "common/scene/geometry.h"
 
 namespace ocular {
@@ -49,7 +50,8 @@ struct SurfaceHit {
 
 class EmbreeScene {
  public:
-  EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geometry);
+  // `meshes`: explicit triangle meshes drawn with the geometry (ref::RenderOptions::meshes).
+  EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geometry, const std::vector<TriangleMesh>& meshes = {});
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;

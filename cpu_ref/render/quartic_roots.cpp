@@ -1,4 +1,5 @@
 #include "cpu_ref/render/quartic_roots.h"
+#include "common/base/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -94,7 +95,7 @@ double largest_cubic_root(double a, double b, double c) {
   const double Q3 = Q * Q * Q;
   if (R * R < Q3) {
     double th = std::acos(std::clamp(R / std::sqrt(Q3), -1.0, 1.0));
-    return -2 * std::sqrt(Q) * std::cos((th - 2 * 3.14159265358979323846) / 3) - a / 3;
+    return -2 * std::sqrt(Q) * std::cos((th - 2 * kPi) / 3) - a / 3;
   }
   double A = -std::copysign(std::cbrt(std::fabs(R) + std::sqrt(R * R - Q3)), R);
   double B = A != 0 ? Q / A : 0;
@@ -108,7 +109,8 @@ int ferrari_quartic_roots(const double c[5], double roots[4], int newton_steps) 
   const double a = c[3] / c[4], b = c[2] / c[4], cc = c[1] / c[4], d = c[0] / c[4];
   // t = y - a/4: y^4 + P y^2 + Q y + R = 0.
   const double a2 = a * a;
-  const double P = b - 3 * a2 / 8, Q = cc - a * b / 2 + a2 * a / 8, R = d - a * cc / 4 + a2 * b / 16 - 3 * a2 * a2 / 256;
+  const double P = b - 3 * a2 / 8, Q = cc - a * b / 2 + a2 * a / 8,
+               R = d - a * cc / 4 + a2 * b / 16 - 3 * a2 * a2 / 256;
   // Resolvent: (y^2 + P/2 + m)^2 = 2m y^2 - Q y + (m^2 + m P + P^2/4 - R); a perfect square
   // when Q^2 = 8 m (m^2 + m P + P^2/4 - R): m^3 + P m^2 + (P^2/4 - R) m - Q^2/8 = 0.
   const double m = largest_cubic_root(P, P * P / 4 - R, -Q * Q / 8);

@@ -18,33 +18,13 @@
 #include "common/base/interrupter.h"
 #include "common/scene/scene.h"
 #include "cpu_ref/render/embree_scene.h"
+#include "cpu_ref/render/reference_stats.h"
 
 namespace ocular {
 
-struct ReferenceOptions {
-  int spp = 16;
-  int ao_rays_per_sample = 4;  // K: AO samples per pixel = spp * K
-  double target_error = 0;     // 0: off
-  double time_budget_s = 0;    // 0: off
-  uint64_t seed = 0;
-  int min_spp = 16;            // samples before a pixel may be judged converged
-  Interrupter* interrupter = nullptr;
-};
-
-struct ReferenceStats {
-  double render_seconds = 0;
-  uint64_t primary_rays = 0;   // incl. the center rays
-  uint64_t ao_rays = 0;
-  uint64_t samples = 0;        // pixel samples taken
-  int passes = 0;
-  int max_spp_taken = 0;
-  double ao_stderr_mean = 0;   // over covered pixels
-  double ao_stderr_max = 0;
-  bool stopped_by_time = false;
-  bool converged = false;      // every covered pixel reached target_error
-};
-
-Frame render_reference(const EmbreeScene& scene, const Camera& camera, const Scene& settings,
-                       const ReferenceOptions& options, ReferenceStats* stats = nullptr);
+// `spec`: spp, ao_rays_per_sample (1..4096), target_error, time_budget_s, seed, min_spp.
+// `interrupter` (optional) is asked between passes and shown the progress.
+Frame render_reference(const EmbreeScene& scene, const Camera& camera, const Scene& settings, const RenderSpec& spec,
+                       ReferenceStats* stats = nullptr, Interrupter* interrupter = nullptr);
 
 }  // namespace ocular

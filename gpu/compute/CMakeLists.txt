@@ -1,9 +1,8 @@
 # Kernels are source files, embedded at build time with their #include lines resolved
 # (cmake/embed_sources.cmake); looked up by their path under kernels/.
-file(GLOB OCULAR_CL_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/kernels
-     ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cl)
 set(_cl_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_kernels.cpp)
-ocular_embed_sources(${_cl_gen} ocular::gpu kernel_source ${CMAKE_CURRENT_SOURCE_DIR}/kernels ${OCULAR_CL_FILES})
+ocular_embed_folder(${_cl_gen} ocular::rt kernel_source ${CMAKE_CURRENT_SOURCE_DIR}/kernels *.cl
+                    DEPENDS_ON ${CMAKE_CURRENT_SOURCE_DIR}/../layout)
 add_library(ocular_rt_compute STATIC
   ${_cl_gen}
   ao_volume_builder.cpp

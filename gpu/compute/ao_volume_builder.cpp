@@ -1,4 +1,5 @@
 #include "gpu/compute/ao_volume_builder.h"
+#include "common/base/timer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -9,7 +10,7 @@
 #include "gpu/compute/cl_program.h"
 #include "gpu/layout/ao_volume_shared.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 // The layouts crossing to OpenCL: float4 per sphere, two per cylinder, int4 dims.
 static_assert(sizeof(cl_float4) == 16, "float4 must be 16 bytes");
@@ -19,11 +20,7 @@ static_assert(OCULAR_AO_FIXED_SHIFT == 16, "the fixed-point scale is documented 
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 constexpr size_t kMaxPrimitives = size_t(1) << 31;  // counts are passed as uint
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 cl_float4 f4(double x, double y, double z, double w) {
   cl_float4 v;
@@ -129,7 +126,8 @@ void AoVolumeBuilder::build(const SceneGeometry& geometry, const AoVolumeParams&
     std::vector<cl::Event> writes;
     if (ns) {
       writes.emplace_back();
-      q.enqueueWriteBuffer(spheres_, CL_FALSE, 0, ns * sizeof(cl_float4), spheres_host_.data(), nullptr, &writes.back());
+      q.enqueueWriteBuffer(spheres_, CL_FALSE, 0, ns * sizeof(cl_float4), spheres_host_.data(), nullptr,
+                           &writes.back());
     }
     if (nc) {
       writes.emplace_back();
@@ -207,4 +205,4 @@ void AoVolumeBuilder::build(const SceneGeometry& geometry, const AoVolumeParams&
   if (t) *t = timings;
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -17,7 +17,7 @@
 #include "gpu/layout/ao_volume.h"
 #include "gpu/compute/cl_context.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 // Seconds spent in each phase of one build: from the queue's event profiling where the
 // device supports it (plus host-side packing in upload_s), else host timers with
@@ -62,4 +62,4 @@ class AoVolumeBuilder {
   std::vector<cl_float4> spheres_host_, cylinders_host_;  // staging, kept for reuse
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

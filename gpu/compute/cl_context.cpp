@@ -6,7 +6,7 @@
 
 #include "common/base/error.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 std::string cl_error_name(cl_int code) {
   const char* n = nullptr;
@@ -254,4 +254,4 @@ int ClContext::program_builds() const {
   return program_builds_;
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 // "CL_OUT_OF_RESOURCES (-5)"; "CL error -1234" for codes it does not know.
 std::string cl_error_name(cl_int code);
@@ -90,4 +90,4 @@ class ClContext {
   mutable int program_builds_ = 0;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

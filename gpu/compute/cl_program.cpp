@@ -3,7 +3,7 @@
 #include "common/base/error.h"
 #include "gpu/embedded_sources.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 namespace {
 
@@ -78,4 +78,4 @@ cl::Kernel make_kernel(const cl::Program& program, const char* name) {
   }
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

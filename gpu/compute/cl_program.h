@@ -12,7 +12,7 @@
 
 #include "gpu/compute/cl_context.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 // The embedded kernel file `kernel_file` (a name such as "ao_volume.cl"), built for the
 // context's device; DeviceError if the name is unknown (the message lists the known ones)
@@ -27,4 +27,4 @@ cl::Program build_program_from_source(const ClContext& cl, const std::string& so
 // program's kernel `name`; DeviceError naming the kernel when it does not exist.
 cl::Kernel make_kernel(const cl::Program& program, const char* name);
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -1,13 +1,10 @@
 #include "gpu/compute/exclusive_scan.h"
+#include "common/base/math.h"
 
 #include "common/base/error.h"
 #include "gpu/compute/cl_program.h"
 
-namespace ocular::gpu {
-
-namespace {
-size_t round_up(size_t n, size_t g) { return (n + g - 1) / g * g; }
-}  // namespace
+namespace ocular::rt {
 
 ExclusiveScan::ExclusiveScan(const ClContext& cl) : cl_(cl) {
   cl::Program p = build_program(cl_, "exclusive_scan.cl");
@@ -75,4 +72,4 @@ uint32_t ExclusiveScan::run(const cl::Buffer& data, size_t n) {
   }
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -10,7 +10,7 @@
 
 #include "gpu/compute/cl_context.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 class ExclusiveScan {
  public:
@@ -29,4 +29,4 @@ class ExclusiveScan {
   std::vector<size_t> level_caps_;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -1,4 +1,5 @@
 #include "gpu/compute/gaussian_density.h"
+#include "common/base/timer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,12 +9,10 @@
 #include "common/base/error.h"
 #include "gpu/compute/cl_program.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 }  // namespace
 
@@ -37,7 +36,8 @@ void GaussianDensity::ensure(cl::Buffer& b, size_t& cap, size_t bytes) {
   cap = c;
 }
 
-void GaussianDensity::compute(const GaussianSurfacePrim& s, const GaussianDensityOptions& o, GaussianDensityTimings* t) {
+void GaussianDensity::compute(const GaussianSurfacePrim& s, const GaussianDensityOptions& o,
+                              GaussianDensityTimings* t) {
   const int C = o.coarsening;
   if (C != 1 && C != 2 && C != 4 && C != 8 && C != 16)
     throw InputError("Gaussian density: coarsening must be 1, 2, 4, 8 or 16 (got " + std::to_string(C) + ")");
@@ -188,4 +188,4 @@ DensityGridHost GaussianDensity::read_back() const {
   return h;
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

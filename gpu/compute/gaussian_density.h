@@ -25,7 +25,7 @@
 #include "common/scene/gaussian_surface.h"
 #include "gpu/compute/cl_context.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 struct GaussianDensityOptions {
   int coarsening = 8;       // grid points per work-item along x: 1, 2, 4, 8 or 16
@@ -81,4 +81,4 @@ class GaussianDensity {
   std::vector<cl_uint> cell_host_;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

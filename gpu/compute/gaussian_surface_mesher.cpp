@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 GaussianSurfaceMesher::GaussianSurfaceMesher(const ClContext& cl) : cl_(cl), density_(cl), mc_(cl) {}
 
@@ -34,12 +34,4 @@ GaussianSurfaceMesh GaussianSurfaceMesher::build(const GaussianSurfacePrim& s, c
   return out;
 }
 
-TriangleMesh gaussian_surface_mesh(const GaussianSurfacePrim& surface, GaussianMeshStats* stats) {
-  ClContext cl;
-  GaussianSurfaceMesher m(cl);
-  GaussianSurfaceMesh r = m.build(surface);
-  if (stats) *stats = r.stats;
-  return std::move(r.mesh);
-}
-
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -13,7 +13,7 @@
 #include "gpu/compute/gaussian_density.h"
 #include "gpu/compute/marching_cubes.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 struct GaussianMeshOptions {
   bool weld_vertices = true;   // indexed mesh with shared vertices (else 3 per triangle)
@@ -50,8 +50,4 @@ class GaussianSurfaceMesher {
   MarchingCubes mc_;
 };
 
-// One-shot convenience (CLI): creates an OpenCL context (OCULAR_CL_DEVICE honoured) and
-// returns the surface's welded mesh with colors and atom ids. DeviceError without OpenCL.
-TriangleMesh gaussian_surface_mesh(const GaussianSurfacePrim& surface, GaussianMeshStats* stats = nullptr);
-
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -1,4 +1,6 @@
 #include "gpu/compute/marching_cubes.h"
+#include "common/base/timer.h"
+#include "common/base/math.h"
 
 #include <tbb/parallel_sort.h>
 
@@ -10,13 +12,10 @@
 #include "gpu/compute/cl_program.h"
 #include "gpu/compute/kernels/marching_cubes_tables.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-size_t round_up(size_t n, size_t g) { return (n + g - 1) / g * g; }
 constexpr size_t kGroup = 64;
 
 }  // namespace
@@ -195,4 +194,4 @@ TriangleMesh MarchingCubes::extract(const GaussianDensity& density, double isova
   return mesh;
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

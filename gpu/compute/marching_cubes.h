@@ -25,7 +25,7 @@
 #include "gpu/compute/exclusive_scan.h"
 #include "gpu/compute/gaussian_density.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 struct MarchingCubesOptions {
   bool weld_vertices = true;
@@ -60,4 +60,4 @@ class MarchingCubes {
          colors_cap_ = 0, atoms_cap_ = 0, keys_cap_ = 0;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

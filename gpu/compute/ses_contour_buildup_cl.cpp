@@ -1,4 +1,6 @@
 #include "gpu/compute/ses_contour_buildup_cl.h"
+#include "common/base/timer.h"
+#include "common/base/math.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,14 +14,11 @@
 #include "gpu/compute/cl_program.h"
 #include "gpu/compute/exclusive_scan.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-size_t round_up(size_t n, size_t g) { return (n + g - 1) / g * g; }
 
 constexpr uint32_t kInitialMaxNeighbors = 96;
 constexpr uint32_t kHardMaxNeighbors = 1024;
@@ -34,6 +33,85 @@ cl::Buffer make_buffer(const cl::Context& c, size_t bytes) {
 void launch(cl::CommandQueue& q, const cl::Kernel& k, size_t n) {
   if (n == 0) return;
   q.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(round_up(n, 64)), cl::NDRange(64));
+}
+
+// The host's part: local coordinates (double subtraction, then float), the atoms' device
+// records and the uniform grid of their centers (counting sort by cell).
+struct HostGrid {
+  std::vector<cl_float4> atoms, colors;  // xyz local center, w SAS radius; rgb albedo
+  std::vector<cl_float> radii;           // van der Waals radii
+  std::vector<cl_int> ids;               // global atom ids
+  std::vector<cl_uint> cell_start, cell_atoms;
+  cl_float4 origin_inv_cell;             // xyz grid origin, w 1 / cell edge
+  cl_int4 dims;                          // cells per axis
+  double max_sas_radius_A = 0;           // largest R (as float)
+  double cell_A = 0;                     // cell edge
+};
+
+HostGrid host_grid(const SesSurfacePrim& surf, const Vec3d& origin) {
+  const size_t n = surf.atoms.size();
+  HostGrid g;
+  std::vector<cl_float4>& atoms = g.atoms;
+  std::vector<cl_float4>& colors = g.colors;
+  atoms.resize(n);
+  colors.resize(n);
+  g.radii.resize(n);
+  g.ids.resize(n);
+  double Rmax = 0;
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (size_t i = 0; i < n; ++i) {
+    const SesAtom& a = surf.atoms[i];
+    const Vec3d r = a.center - origin;
+    const double R = a.radius_A + surf.probe_A;
+    atoms[i].s[0] = float(r.x), atoms[i].s[1] = float(r.y), atoms[i].s[2] = float(r.z), atoms[i].s[3] = float(R);
+    colors[i].s[0] = a.color.r, colors[i].s[1] = a.color.g, colors[i].s[2] = a.color.b, colors[i].s[3] = 0;
+    g.radii[i] = float(a.radius_A);
+    g.ids[i] = a.atom_id;
+    Rmax = std::max(Rmax, double(atoms[i].s[3]));
+    for (int ax = 0; ax < 3; ++ax) {
+      lo[ax] = std::min(lo[ax], double(atoms[i].s[ax]));
+      hi[ax] = std::max(hi[ax], double(atoms[i].s[ax]));
+    }
+  }
+  // Cell edge >= the largest R_k + R_j, so every neighbor lies in the 27 cells around.
+  double cell = std::max(2 * Rmax * (1 + 1e-6), 1e-3);
+  int cd[3];
+  for (;;) {
+    size_t cells = 1;
+    for (int ax = 0; ax < 3; ++ax) {
+      cd[ax] = int(std::floor((hi[ax] - lo[ax]) / cell)) + 1;
+      cells *= size_t(cd[ax]);
+    }
+    if (cells <= std::max<size_t>(4 * n, 1 << 16)) break;
+    cell *= 1.25;
+  }
+  const size_t ncells = size_t(cd[0]) * cd[1] * cd[2];
+  std::vector<cl_uint>& cell_start = g.cell_start;
+  std::vector<cl_uint>& cell_atoms = g.cell_atoms;
+  cell_start.assign(ncells + 1, 0);
+  cell_atoms.resize(n);
+  std::vector<cl_uint> cell_of(n);
+  for (size_t i = 0; i < n; ++i) {
+    size_t c[3];
+    for (int ax = 0; ax < 3; ++ax)
+      c[ax] = size_t(std::clamp(int(std::floor((double(atoms[i].s[ax]) - lo[ax]) / cell)), 0, cd[ax] - 1));
+    cell_of[i] = cl_uint(c[0] + cd[0] * (c[1] + cd[1] * c[2]));
+    ++cell_start[cell_of[i] + 1];
+  }
+  for (size_t c = 0; c < ncells; ++c) cell_start[c + 1] += cell_start[c];
+  {
+    std::vector<cl_uint> fill(cell_start.begin(), cell_start.end() - 1);
+    for (size_t i = 0; i < n; ++i) cell_atoms[fill[cell_of[i]]++] = cl_uint(i);
+  }
+  // The kernel recomputes the cell from floats: make its origin and 1/cell the same
+  // floats, with cells a hair larger than needed so rounding cannot lose a neighbor.
+  cl_float4& gorg = g.origin_inv_cell;
+  gorg.s[0] = float(lo[0]), gorg.s[1] = float(lo[1]), gorg.s[2] = float(lo[2]), gorg.s[3] = float(1.0 / cell);
+  g.max_sas_radius_A = Rmax;
+  g.cell_A = cell;
+  cl_int4& cdims = g.dims;
+  cdims.s[0] = cd[0], cdims.s[1] = cd[1], cdims.s[2] = cd[2], cdims.s[3] = 0;
+  return g;
 }
 
 }  // namespace
@@ -132,59 +210,17 @@ SesPatchBuffers SesContourBuildupCl::Impl::run(const SesSurfacePrim& surf, const
   if (n == 0) return out;
   const float probe = float(surf.probe_A);
 
-  // Host: local coordinates (double subtraction, then float) and the uniform grid.
+  // Host: local coordinates and the uniform grid.
   auto tg = Clock::now();
-  std::vector<cl_float4> atoms(n), colors(n);
-  std::vector<cl_float> radii(n);
-  std::vector<cl_int> ids(n);
-  double Rmax = 0;
-  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for (size_t i = 0; i < n; ++i) {
-    const SesAtom& a = surf.atoms[i];
-    const Vec3d r = a.center - origin;
-    const double R = a.radius_A + surf.probe_A;
-    atoms[i].s[0] = float(r.x), atoms[i].s[1] = float(r.y), atoms[i].s[2] = float(r.z), atoms[i].s[3] = float(R);
-    colors[i].s[0] = a.color.r, colors[i].s[1] = a.color.g, colors[i].s[2] = a.color.b, colors[i].s[3] = 0;
-    radii[i] = float(a.radius_A);
-    ids[i] = a.atom_id;
-    Rmax = std::max(Rmax, double(atoms[i].s[3]));
-    for (int ax = 0; ax < 3; ++ax) {
-      lo[ax] = std::min(lo[ax], double(atoms[i].s[ax]));
-      hi[ax] = std::max(hi[ax], double(atoms[i].s[ax]));
-    }
-  }
-  // Cell edge >= the largest R_k + R_j, so every neighbor lies in the 27 cells around.
-  double cell = std::max(2 * Rmax * (1 + 1e-6), 1e-3);
-  int cd[3];
-  for (;;) {
-    size_t cells = 1;
-    for (int ax = 0; ax < 3; ++ax) {
-      cd[ax] = int(std::floor((hi[ax] - lo[ax]) / cell)) + 1;
-      cells *= size_t(cd[ax]);
-    }
-    if (cells <= std::max<size_t>(4 * n, 1 << 16)) break;
-    cell *= 1.25;
-  }
-  const size_t ncells = size_t(cd[0]) * cd[1] * cd[2];
-  std::vector<cl_uint> cell_start(ncells + 1, 0), cell_atoms(n), cell_of(n);
-  for (size_t i = 0; i < n; ++i) {
-    size_t c[3];
-    for (int ax = 0; ax < 3; ++ax)
-      c[ax] = size_t(std::clamp(int(std::floor((double(atoms[i].s[ax]) - lo[ax]) / cell)), 0, cd[ax] - 1));
-    cell_of[i] = cl_uint(c[0] + cd[0] * (c[1] + cd[1] * c[2]));
-    ++cell_start[cell_of[i] + 1];
-  }
-  for (size_t c = 0; c < ncells; ++c) cell_start[c + 1] += cell_start[c];
-  {
-    std::vector<cl_uint> fill(cell_start.begin(), cell_start.end() - 1);
-    for (size_t i = 0; i < n; ++i) cell_atoms[fill[cell_of[i]]++] = cl_uint(i);
-  }
-  // The kernel recomputes the cell from floats: make its origin and 1/cell the same
-  // floats, with cells a hair larger than needed so rounding cannot lose a neighbor.
-  cl_float4 gorg;
-  gorg.s[0] = float(lo[0]), gorg.s[1] = float(lo[1]), gorg.s[2] = float(lo[2]), gorg.s[3] = float(1.0 / cell);
-  cl_int4 cdims;
-  cdims.s[0] = cd[0], cdims.s[1] = cd[1], cdims.s[2] = cd[2], cdims.s[3] = 0;
+  HostGrid hg = host_grid(surf, origin);
+  const std::vector<cl_float4>& atoms = hg.atoms;
+  const std::vector<cl_float4>& colors = hg.colors;
+  const std::vector<cl_float>& radii = hg.radii;
+  const std::vector<cl_int>& ids = hg.ids;
+  const std::vector<cl_uint>& cell_start = hg.cell_start;
+  const std::vector<cl_uint>& cell_atoms = hg.cell_atoms;
+  const cl_float4 gorg = hg.origin_inv_cell;
+  const cl_int4 cdims = hg.dims;
 
   cl::CommandQueue& q = cl.queue();
   const char* step = "uploading atoms";
@@ -352,7 +388,7 @@ SesPatchBuffers SesContourBuildupCl::Impl::run(const SesSurfacePrim& surf, const
     uint32_t noverlaps = 0;
     cl::Buffer b_ov = buf("b_ov", 16);
     if (nprobes > 0 && probe > 0) {
-      const int reach = int(std::ceil((Rmax + 2.0 * double(probe)) / cell * (1 + 1e-6)));
+      const int reach = int(std::ceil((hg.max_sas_radius_A + 2.0 * double(probe)) / hg.cell_A * (1 + 1e-6)));
       cl::Buffer b_ocount = buf("b_ocount", size_t(nprobes) * sizeof(cl_uint));
       cl::Buffer b_ooff = buf("b_ooff", size_t(nprobes) * sizeof(cl_uint));
       auto set_common = [&](cl::Kernel& k) {
@@ -412,4 +448,4 @@ SesPatchBuffers SesContourBuildupCl::Impl::run(const SesSurfacePrim& surf, const
   return out;
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

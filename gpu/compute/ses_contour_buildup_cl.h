@@ -26,7 +26,7 @@
 #include "gpu/compute/cl_context.h"
 #include "gpu/layout/ses_patches_gpu.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 struct SesBuildStats {
   double grid_s = 0;       // neighbor grid
@@ -52,4 +52,4 @@ class SesContourBuildupCl {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

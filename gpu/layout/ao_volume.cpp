@@ -6,7 +6,7 @@
 
 #include "common/base/error.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 namespace {
 
@@ -66,4 +66,4 @@ AoVolume ao_volume_layout(const Bounds3d& b, const AoVolumeParams& params) {
   return v;
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

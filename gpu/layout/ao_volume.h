@@ -9,7 +9,7 @@
 
 #include "common/base/vec3.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 struct AoVolume {
   int nx = 0, ny = 0, nz = 0;   // voxels per axis
@@ -38,4 +38,4 @@ struct AoVolumeParams {
 // bounds, or more than 512^3 voxels (the message names the dimensions).
 AoVolume ao_volume_layout(const Bounds3d& primitive_bounds, const AoVolumeParams& params);
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -22,32 +22,13 @@
 #include <cstdint>
 #include <vector>
 
-namespace ocular::gpu {
+#include "gpu/layout/ses_patch_layout.h"  // the records, shared with OpenCL and GLSL
 
-struct SesAtomGpu {
-  float center_radius[4];  // xyz local center, w van der Waals radius r
-  float color[4];          // rgb linear albedo, w SAS radius R = r + p
-  int32_t ids[4];          // x global atom id, y first cap (into caps), z cap count, w flags (bit 0: buried)
-};
-struct SesCapGpu {
-  float n_a[4];            // xyz unit axis n, w a (exposed iff dot(u, n) <= a)
-};
-struct SesTorusGpu {
-  float center_rho[4];     // xyz local ring center, w rho (ring radius)
-  float axis_p[4];         // xyz unit axis (atom i toward atom j), w probe radius p
-  float e1_phi0[4];        // xyz unit e1 (perpendicular to the axis), w phi0 (rad)
-  float e2_phi1[4];        // xyz e2 = axis x e1, w phi1 (rad)
-  float theta[4];          // x theta_i, y theta_j, z radius of a bounding sphere about center, w 0
-  int32_t ids[4];          // x atom i, y atom j (indices into atoms, i < j), z, w 0
-};
-struct SesProbeGpu {
-  float center_p[4];       // xyz local probe center, w p
-  int32_t atoms[4];        // x, y, z the touching atoms (indices into atoms), w first overlap (into probe_overlaps)
-  int32_t counts[4];       // x overlap count, y, z, w 0
-};
+namespace ocular::rt {
+
 static_assert(sizeof(SesAtomGpu) == 48 && sizeof(SesCapGpu) == 16 && sizeof(SesTorusGpu) == 96 &&
                   sizeof(SesProbeGpu) == 48,
-              "SES patch layouts are shared with OpenCL and GLSL");
+              "SES patch records: 16-byte members only (gpu/layout/device_layout.h)");
 
 struct SesPatchBuffers {
   double probe_A = 0;
@@ -58,4 +39,4 @@ struct SesPatchBuffers {
   std::vector<float> probe_overlaps;        // 4 floats per entry: xyz local center of an overlapping fixed probe, w 0
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

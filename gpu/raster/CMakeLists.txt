@@ -1,9 +1,8 @@
 # Shaders are source files, embedded at build time like the kernels; looked up by their
 # path under shaders/.
-file(GLOB OCULAR_GLSL_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/shaders
-     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
 set(_glsl_gen ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
-ocular_embed_sources(${_glsl_gen} ocular::gpu shader_source ${CMAKE_CURRENT_SOURCE_DIR}/shaders ${OCULAR_GLSL_FILES})
+ocular_embed_folder(${_glsl_gen} ocular::rt shader_source ${CMAKE_CURRENT_SOURCE_DIR}/shaders *.glsl
+                    DEPENDS_ON ${CMAKE_CURRENT_SOURCE_DIR}/../layout)
 add_library(ocular_rt_raster STATIC
   ${_glsl_gen}
   egl_context.cpp

@@ -16,7 +16,7 @@
 #include "common/base/error.h"
 #include "gpu/raster/gl_objects.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 namespace {
 
@@ -288,4 +288,4 @@ bool EglContext::available(std::string* why) {
   return ok;
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -9,7 +9,7 @@
 #pragma once
 #include <string>
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 class EglContext {
  public:
@@ -37,4 +37,4 @@ class EglContext {
   std::string renderer_, version_, platform_;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -13,7 +13,7 @@
 
 #include "common/base/error.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 // Throws DeviceError naming `what` when the GL error flag is set (and clears it).
 inline void gl_check(const char* what) {
@@ -132,4 +132,4 @@ class GlStorageBuffer {
   size_t capacity_ = 0;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

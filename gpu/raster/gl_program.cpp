@@ -3,7 +3,7 @@
 #include "common/base/error.h"
 #include "gpu/embedded_sources.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 namespace {
 
@@ -98,4 +98,4 @@ void GlProgram::set_array(const std::string& name, const float* v, int count) co
   glProgramUniform1fv(id(), location(name), count, v);
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

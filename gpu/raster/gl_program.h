@@ -8,7 +8,7 @@
 
 #include "gpu/raster/gl_objects.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 struct ShaderStage {
   GLenum type;        // GL_VERTEX_SHADER, GL_FRAGMENT_SHADER, GL_COMPUTE_SHADER, ...
@@ -46,4 +46,4 @@ class GlProgram {
 // Compiles one stage; exposed for tests of the error path (DeviceError on failure).
 GlShaderName compile_shader(GLenum type, const std::string& label, const std::string& source);
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

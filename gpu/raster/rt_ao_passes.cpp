@@ -1,4 +1,5 @@
 #include "gpu/raster/rt_ao_passes.h"
+#include "common/base/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,11 +8,10 @@
 #include "common/base/error.h"
 #include "gpu/layout/ao_volume_shared.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // What is left of the own voxel after subtracting the primitive's fill, below which the
 // voxel counts as holding nothing else: float rounding of the fill and the builder's
@@ -242,4 +242,4 @@ void AoPasses::darkening(const AoSpec& spec, RenderTargets& t) {
   full_screen(darkening_ao_, t.ao_fbo[0].get(), t);
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -16,7 +16,7 @@
 #include "gpu/raster/rt_gbuffer.h"
 #include "gpu/raster/rt_view.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 // Fixed constants of the screen-space AO (not scene parameters).
 constexpr double SSAO_BIAS_FRACTION = 0.02;             // depth bias = 0.02 * ssao_radius_A
@@ -55,4 +55,4 @@ class AoPasses {
   GlStorageBuffer kernel_, primitive_ao_;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

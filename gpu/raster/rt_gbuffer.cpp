@@ -1,4 +1,6 @@
 #include "gpu/raster/rt_gbuffer.h"
+#include "gpu/layout/pack_float4.h"
+#include "common/base/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +8,10 @@
 
 #include "common/base/error.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 void attach_or_throw(GLuint fbo, const char* what) {
   GLenum status = glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER);
@@ -18,13 +19,6 @@ void attach_or_throw(GLuint fbo, const char* what) {
   char code[16];
   std::snprintf(code, sizeof code, "0x%04x", unsigned(status));
   throw DeviceError(std::string("GL: incomplete framebuffer (") + what + ", status " + code + ")");
-}
-
-void put3(float* dst, const Vec3d& v, double w) {
-  dst[0] = float(v.x);
-  dst[1] = float(v.y);
-  dst[2] = float(v.z);
-  dst[3] = float(w);
 }
 
 }  // namespace
@@ -89,7 +83,7 @@ void GlyphPass::upload(const SceneGeometry& g, const Vec3d& origin) {
   for (const SpherePrim& s : g.spheres) {
     if (!(s.radius > 0) || !std::isfinite(s.radius) || !is_finite(s.center)) continue;
     SphereGpu e{};
-    put3(e.center_radius, s.center - origin, s.radius);
+    pack_float4(e.center_radius, s.center - origin, s.radius);
     e.color[0] = s.color.r;
     e.color[1] = s.color.g;
     e.color[2] = s.color.b;
@@ -102,8 +96,8 @@ void GlyphPass::upload(const SceneGeometry& g, const Vec3d& origin) {
     if (!(c.radius > 0) || !std::isfinite(c.radius) || !is_finite(c.p0) || !is_finite(c.p1) || !(len > 0))
       continue;
     CylinderGpu e{};
-    put3(e.p0_radius, c.p0 - origin, c.radius);
-    put3(e.p1, c.p1 - origin, 0.0);
+    pack_float4(e.p0_radius, c.p0 - origin, c.radius);
+    pack_float4(e.p1, c.p1 - origin, 0.0);
     e.color[0] = c.color.r;
     e.color[1] = c.color.g;
     e.color[2] = c.color.b;
@@ -168,4 +162,4 @@ void GlyphPass::draw(RenderTargets& t) const {
   gl_check("glyph pass");
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -17,24 +17,14 @@
 #include <vector>
 
 #include "common/scene/geometry.h"
+#include "gpu/layout/glyph_layout.h"
 #include "gpu/raster/gl_objects.h"
 #include "gpu/raster/gl_program.h"
 #include "gpu/raster/rt_view.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
-// SSBO element layouts (shaders/primitives.glsl, std430).
-struct SphereGpu {
-  float center_radius[4];
-  float color[4];
-  int32_t ids[4];  // atom id
-};
-struct CylinderGpu {
-  float p0_radius[4];
-  float p1[4];
-  float color[4];
-  int32_t ids[4];  // atom id, caps (bit 0: p0, bit 1: p1)
-};
+// SSBO element layouts (std430): gpu/layout/glyph_layout.h, shared with the shaders.
 static_assert(sizeof(SphereGpu) == 48, "std430 Sphere");
 static_assert(sizeof(CylinderGpu) == 64, "std430 Cylinder");
 
@@ -79,4 +69,4 @@ class GlyphPass {
   std::vector<PrimitiveVolume> volumes_;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -5,7 +5,7 @@
 
 #include "common/base/error.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 MeshPass::MeshPass() : program_("mesh_vs.glsl", "mesh_fs.glsl"), vao_(make_vertex_array()) {
   const GLuint v = vao_.get();
@@ -88,4 +88,4 @@ void MeshPass::draw(RenderTargets& t) const {
   gl_check("mesh pass");
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

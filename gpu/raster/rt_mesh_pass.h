@@ -17,7 +17,7 @@
 #include "gpu/raster/rt_gbuffer.h"
 #include "gpu/layout/ses_patches_gpu.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 // What the renderer draws besides the glyphs.
 struct RtMeshInput {
@@ -67,4 +67,4 @@ class MeshPass {
   std::vector<uint32_t> staging_indices_;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -1,6 +1,7 @@
 // RtRenderer: the frame's stages in order (upload, glyph G-buffer, AO, shading,
 // readback), each timed with a glFinish at its end.
 #include "gpu/raster/rt_renderer.h"
+#include "common/base/timer.h"
 
 #include <chrono>
 #include <cmath>
@@ -17,13 +18,11 @@
 #include "gpu/raster/rt_ses_pass.h"
 #include "gpu/raster/rt_view.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 struct LightGpu {
   float direction[4];
@@ -236,4 +235,4 @@ Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, co
   return frame;
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

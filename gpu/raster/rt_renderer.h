@@ -11,28 +11,10 @@
 #include "common/scene/geometry.h"
 #include "common/scene/scene.h"
 #include "gpu/layout/ao_volume.h"
+#include "gpu/layout/rt_stats.h"
 #include "gpu/raster/rt_mesh_pass.h"
 
-namespace ocular::gpu {
-
-struct RtStats {
-  double upload_s = 0;       // primitives to GPU buffers
-  double ao_volume_s = 0;    // OpenCL density volume (object-space AO only)
-  double geometry_s = 0;     // glyph G-buffer pass
-  double ao_pass_s = 0;      // the AO approximation pass (incl. blur)
-  double shade_s = 0;        // lighting/composite pass
-  double readback_s = 0;     // AOV planes back to the host
-  double density_s = 0;      // Gaussian surfaces: OpenCL density maps (rt_backend)
-  double mc_s = 0;           // Gaussian surfaces: OpenCL marching cubes incl. readback (rt_backend)
-  double ses_build_s = 0;    // solvent excluded surfaces: OpenCL Contour-Buildup incl. readback (rt_backend)
-  size_t mesh_triangles = 0; // triangles drawn by the mesh pass
-  size_t ses_convex = 0;     // SES pass: convex patches (non-buried atoms), saddle arcs (tori), fixed probes
-  size_t ses_tori = 0;
-  size_t ses_probes = 0;
-  double total_s = 0;
-  std::string gl_renderer;   // GL_RENDERER string
-  std::string cl_device;     // OpenCL device (object-space AO only)
-};
+namespace ocular::rt {
 
 // Owns a headless EGL/OpenGL 4.5 core context and everything on it. The shader
 // programs are built once, in the constructor; render targets are allocated on the
@@ -72,4 +54,4 @@ class RtRenderer {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -2,7 +2,7 @@
 
 #include "common/base/error.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 namespace {
 
@@ -86,4 +86,4 @@ void SesPass::draw(RenderTargets& t) const {
   gl_check("SES pass");
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -23,7 +23,7 @@
 #include "gpu/raster/rt_mesh_pass.h"
 #include "gpu/layout/ses_patches_gpu.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
 class SesPass {
  public:
@@ -55,4 +55,4 @@ class SesPass {
   size_t convex_ = 0, tori_ = 0, probes_ = 0;
 };
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

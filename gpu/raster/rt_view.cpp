@@ -1,22 +1,12 @@
 #include "gpu/raster/rt_view.h"
+#include "gpu/layout/pack_float4.h"
+#include "common/base/math.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
-namespace {
-
-void put(float* dst, const Vec3d& v, double w) {
-  dst[0] = float(v.x);
-  dst[1] = float(v.y);
-  dst[2] = float(v.z);
-  dst[3] = float(w);
-}
-
-constexpr double kPi = 3.14159265358979323846;
-
-}  // namespace
 
 RtView make_rt_view(const Camera& cam, const Bounds3d& bounds) {
   RtView v;
@@ -45,10 +35,10 @@ RtView make_rt_view(const Camera& cam, const Bounds3d& bounds) {
   v.far_A = far_z;
 
   ViewUniforms& U = v.uniforms;
-  put(U.eye, v.eye_local, v.orthographic ? 1.0 : 0.0);
-  put(U.forward, f, tan_half);
-  put(U.right, r, aspect);
-  put(U.up, u, half_h);
+  pack_float4(U.eye, v.eye_local, v.orthographic ? 1.0 : 0.0);
+  pack_float4(U.forward, f, tan_half);
+  pack_float4(U.right, r, aspect);
+  pack_float4(U.up, u, half_h);
   U.image[0] = float(cam.width());
   U.image[1] = float(cam.height());
   U.image[2] = float(near_z);
@@ -84,4 +74,4 @@ RtView make_rt_view(const Camera& cam, const Bounds3d& bounds) {
   return v;
 }
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -1,23 +1,16 @@
 // The camera as the rt backend's shaders see it: positions relative to a local origin
 // (the center of the geometry's bounds), the basis and projection of common/render/camera.h,
 // and a GL projection whose near/far planes enclose the scene's bounding sphere.
-// The std140 layout below is the View block of shaders/view.glsl.
 #pragma once
 #include <cstddef>
 
 #include "common/render/camera.h"
 #include "common/base/vec3.h"
+#include "gpu/layout/view_layout.h"
 
-namespace ocular::gpu {
+namespace ocular::rt {
 
-struct ViewUniforms {
-  float eye[4];        // xyz local eye; w: 1 orthographic, 0 perspective
-  float forward[4];    // w: tan(fov_y / 2)
-  float right[4];      // w: aspect
-  float up[4];         // w: orthographic half height (A)
-  float image[4];      // width, height, near, far (view depth, A)
-  float view_proj[16]; // column-major, local position -> clip
-};
+// ViewUniforms: gpu/layout/view_layout.h (the std140 View block, shared with the shaders).
 static_assert(sizeof(ViewUniforms) == 144, "std140 View block");
 static_assert(offsetof(ViewUniforms, image) == 64 && offsetof(ViewUniforms, view_proj) == 80, "std140 View block");
 
@@ -32,4 +25,4 @@ struct RtView {
 // `world_bounds`: bounds of all primitives (with radii), empty for an empty scene.
 RtView make_rt_view(const Camera& camera, const Bounds3d& world_bounds);
 
-}  // namespace ocular::gpu
+}  // namespace ocular::rt

@@ -21,7 +21,7 @@ namespace {
 
 bool devices(std::string* why) {
   std::string a, b;
-  bool ok = gpu::EglContext::available(&a) && gpu::ClContext::available(&b);
+  bool ok = rt::EglContext::available(&a) && rt::ClContext::available(&b);
   *why = a + " / " + b;
   return ok;
 }
@@ -91,7 +91,7 @@ TEST(CliRt, MismatchedAoAndBackendAreErrors) {
 
 TEST(CliRt, BadOpenClDeviceIsOneLine) {
   std::string why;
-  OCULAR_REQUIRE_DEVICE(gpu::EglContext::available(&why), why);
+  OCULAR_REQUIRE_DEVICE(rt::EglContext::available(&why), why);
   const std::string dir = make_temp_dir("cli_rt_dev");
   CommandResult r = run_ocular("render --backend rt --ao object --size 32x24 -q", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;

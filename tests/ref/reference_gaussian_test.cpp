@@ -39,7 +39,7 @@ TEST(ReferenceGaussian, SingleAtomRendersLikeTheSphereOfSameRadius) {
     EmbreeScene ss(dev, gs), sg(dev, gg);
     const int W = 48, H = 40;
     Camera cam(Projection::Perspective, c + Vec3d{3, 4, 12}, c, {0, 1, 0}, 30, 50, W, H);
-    ReferenceOptions opt;
+    RenderSpec opt;
     opt.spp = 2;
     const Frame fs = render_reference(ss, cam, st, opt);
     const Frame fg = render_reference(sg, cam, st, opt);
@@ -80,7 +80,7 @@ TEST(ReferenceGaussian, AoRaysSeeTheSurface) {
   const int W = 40, H = 30;
   Scene st = settings(W, H);
   Camera cam = frame_sphere({1.5, 0, 0}, 4.5, st.camera, W, H);
-  ReferenceOptions opt;
+  RenderSpec opt;
   opt.spp = 8;
   const Frame fa = render_reference(sa, cam, st, opt);
   const Frame fb = render_reference(sb, cam, st, opt);

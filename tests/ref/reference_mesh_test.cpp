@@ -46,8 +46,7 @@ TEST(ReferenceMesh, TiltedQuadFarFromTheOrigin) {
   EmbreeDevice dev;
   for (const Vec3d o : {Vec3d{0, 0, 0}, Vec3d{1e5, -3e4, 2e4}}) {
     SceneGeometry g;
-    g.meshes.push_back(quad(o));
-    EmbreeScene scene(dev, g);
+    EmbreeScene scene(dev, g, {quad(o)});
     for (const double x : {-3.0, 0.0, 1.5, 4.0})
       for (const double y : {-4.0, 0.5, 3.0}) {
         const Ray ray{o + Vec3d{x, y, 50}, {0, 0, -1}};
@@ -81,16 +80,15 @@ TEST(ReferenceMesh, OctahedronCoverageAndDepth) {
   m.positions = {{2, 0, 0}, {-2, 0, 0}, {0, 2, 0}, {0, -2, 0}, {0, 0, 2}, {0, 0, -2}};
   m.indices = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
   SceneGeometry g;
-  g.meshes.push_back(m);
   EmbreeDevice dev;
-  EmbreeScene scene(dev, g);
+  EmbreeScene scene(dev, g, {m});
   const int W = 40, H = 40;
   Camera cam(Projection::Orthographic, {0, 0, 20}, {0, 0, 0}, {0, 1, 0}, 30, 5.0, W, H);
   Scene settings;
   settings.image.width = W;
   settings.image.height = H;
   settings.ao.method = AoMethod::None;
-  ReferenceOptions opt;
+  RenderSpec opt;
   opt.spp = 1;
   opt.min_spp = 1;
   const Frame f = render_reference(scene, cam, settings, opt);
@@ -114,9 +112,8 @@ TEST(ReferenceMesh, BadIndexIsAnInputError) {
   TriangleMesh m = quad({0, 0, 0});
   m.indices[5] = 7;
   SceneGeometry g;
-  g.meshes.push_back(m);
   EmbreeDevice dev;
-  EXPECT_THROW(EmbreeScene(dev, g), InputError);
+  EXPECT_THROW(EmbreeScene(dev, g, {m}), InputError);
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ TEST(ReferenceRenderer, CenterPixelDepthAndNormalAreExact) {
   EmbreeScene scene(dev, g);
   Scene settings = small_settings(65, 65);  // odd: a pixel center lies on the axis
   Camera cam(Projection::Perspective, c + Vec3d{0, 0, 40}, c, {0, 1, 0}, 30, 50, 65, 65);
-  ReferenceOptions opt;
+  RenderSpec opt;
   opt.spp = 4;
   Frame f = render_reference(scene, cam, settings, opt);
   const size_t p = 32 * 65 + 32;
@@ -74,7 +74,7 @@ TEST(ReferenceRenderer, OrthographicDepthIsDistanceFromImagePlane) {
   EmbreeScene scene(dev, g);
   Scene settings = small_settings(33, 33);
   Camera cam(Projection::Orthographic, {0, 0, 10}, {0, 0, 0}, {0, 1, 0}, 30, 8.0, 33, 33);
-  ReferenceOptions opt;
+  RenderSpec opt;
   opt.spp = 1;
   Frame f = render_reference(scene, cam, settings, opt);
   // Pixel (i, 16): x = ((2(i+0.5)/33) - 1) * 4; depth = 10 - sqrt(4 - x^2).
@@ -101,7 +101,7 @@ TEST(ReferenceRenderer, BitIdenticalWithOneAndTwoThreads) {
   Scene settings = small_settings(96, 72);
   settings.ao.max_distance_A = 6.0;
   Camera cam = frame_sphere(g.bounds().center(), 6.0, settings.camera, 96, 72);
-  ReferenceOptions opt;
+  RenderSpec opt;
   opt.spp = 24;
   opt.seed = 1234;
   Frame f1, f2, f3;
@@ -125,7 +125,7 @@ TEST(ReferenceRenderer, TargetErrorStopsEarlyAndIsMet) {
   EmbreeScene scene(dev, g);
   Scene settings = small_settings(48, 36);
   Camera cam = frame_sphere(g.bounds().center(), 6.0, settings.camera, 48, 36);
-  ReferenceOptions opt;
+  RenderSpec opt;
   opt.spp = 1 << 14;
   opt.target_error = 0.02;
   ReferenceStats st;
@@ -148,7 +148,7 @@ TEST(ReferenceRenderer, AoNoneGivesUnitAo) {
   Scene settings = small_settings(40, 30);
   settings.ao.method = AoMethod::None;
   Camera cam = frame_sphere(g.bounds().center(), 6.0, settings.camera, 40, 30);
-  ReferenceOptions opt;
+  RenderSpec opt;
   opt.spp = 4;
   ReferenceStats st;
   Frame f = render_reference(scene, cam, settings, opt, &st);
@@ -163,7 +163,7 @@ TEST(ReferenceRenderer, ContactBetweenSpheresIsOccluded) {
   EmbreeScene scene(dev, g);
   Scene settings = small_settings(64, 48);
   Camera cam = frame_sphere(g.bounds().center(), 6.0, settings.camera, 64, 48);
-  ReferenceOptions opt;
+  RenderSpec opt;
   opt.spp = 64;
   Frame f = render_reference(scene, cam, settings, opt);
   float lo = 1;
@@ -178,7 +178,7 @@ TEST(ReferenceRenderer, RejectsBadOptions) {
   EmbreeScene scene(dev, g);
   Scene settings = small_settings(8, 8);
   Camera cam = frame_sphere({0, 0, 0}, 6.0, settings.camera, 8, 8);
-  ReferenceOptions opt;
+  RenderSpec opt;
   opt.spp = 0;
   EXPECT_THROW(render_reference(scene, cam, settings, opt), std::exception);
 }

@@ -29,7 +29,7 @@ class ReferenceStatistics : public ::testing::Test {
     const Camera cam = make_camera(scene, g);
     EmbreeDevice device;
     EmbreeScene embree(device, g);
-    ReferenceOptions o;
+    RenderSpec o;
     o.spp = 32;
     o.ao_rays_per_sample = 2;
     o.min_spp = 32;

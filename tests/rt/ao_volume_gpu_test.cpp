@@ -17,7 +17,7 @@
 #include "tests/support/gpu_test_support.h"
 
 using namespace ocular;
-using namespace ocular::gpu;
+using namespace ocular::rt;
 
 namespace {
 

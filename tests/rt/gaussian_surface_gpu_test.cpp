@@ -23,7 +23,7 @@
 #include "tests/support/test_paths.h"
 
 using namespace ocular;
-using namespace ocular::gpu;
+using namespace ocular::rt;
 
 namespace {
 

@@ -29,7 +29,7 @@
 namespace ocular {
 namespace {
 
-using gpu::RtRenderer;
+using rt::RtRenderer;
 
 RtRenderer& renderer() { return test::shared_rt_renderer(); }
 
@@ -104,7 +104,7 @@ Frame render_ref(const SceneGeometry& g, const Camera& cam, const Scene& setting
   EmbreeScene scene(device, g);
   Scene s = settings;
   s.ao.method = AoMethod::None;
-  ReferenceOptions opt;
+  RenderSpec opt;
   opt.spp = 1;
   return render_reference(scene, cam, s, opt);
 }
@@ -112,7 +112,7 @@ Frame render_ref(const SceneGeometry& g, const Camera& cam, const Scene& setting
 // Renders with both backends, prints the numbers and checks the agreement thresholds.
 Agreement check_agreement(const std::string& name, const SceneGeometry& g, const Camera& cam, const Scene& settings) {
   const Frame ref = render_ref(g, cam, settings);
-  gpu::RtStats st;
+  rt::RtStats st;
   const Frame rt = renderer().render(g, cam, settings, AoMethod::None, nullptr, &st);
   const Agreement a = compare(ref, rt);
   std::printf("[agreement] %-28s %dx%d  IoU %.5f  shared %zu  |dZ| median %.2e p99 %.2e A  "
@@ -352,7 +352,7 @@ TEST(RtFrame, SteadyStateReusesProgramsAndTargets) {
   RtRenderer& r = renderer();
   r.render(c.geometry, cam, c.scene, AoMethod::None, nullptr);
   const int programs = r.program_builds(), targets = r.target_allocations();
-  gpu::RtStats st;
+  rt::RtStats st;
   const Frame f1 = r.render(c.geometry, cam, c.scene, AoMethod::Darkening, nullptr, &st);
   const Frame f2 = r.render(c.geometry, cam, c.scene, AoMethod::Darkening, nullptr);
   EXPECT_EQ(r.program_builds(), programs);
@@ -426,21 +426,21 @@ TEST(RtGl, ContextAndProgramErrors) {
   EXPECT_NE(r.gl_version().find("4."), std::string::npos) << r.gl_version();
   EXPECT_FALSE(r.gl_renderer().empty());
   try {
-    gpu::compile_shader(GL_FRAGMENT_SHADER, "broken.glsl", "#version 450 core\nvoid main() { undefined_call(); }\n");
+    rt::compile_shader(GL_FRAGMENT_SHADER, "broken.glsl", "#version 450 core\nvoid main() { undefined_call(); }\n");
     FAIL() << "broken shader compiled";
   } catch (const DeviceError& e) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind("GL: cannot compile fragment shader broken.glsl\n", 0), 0u) << m;
     EXPECT_GT(m.size(), std::string("GL: cannot compile fragment shader broken.glsl\n").size()) << "no info log";
   }
-  EXPECT_THROW(gpu::GlProgram("fullscreen_vs.glsl", "no_such_shader.glsl"), DeviceError);
+  EXPECT_THROW(rt::GlProgram("fullscreen_vs.glsl", "no_such_shader.glsl"), DeviceError);
   // A display path that fails reports one line (here the default display may or may
   // not work; either outcome is fine, a multi-line or non-EGL message is not).
   const char* old = std::getenv("OCULAR_EGL_PLATFORM");
   const std::string saved = old ? old : "";
   setenv("OCULAR_EGL_PLATFORM", "default", 1);
   try {
-    gpu::EglContext ctx;
+    rt::EglContext ctx;
     EXPECT_FALSE(ctx.renderer().empty());
   } catch (const DeviceError& e) {
     const std::string m = e.what();
@@ -457,7 +457,7 @@ TEST(RtFrame, CrambinStageTimings) {
   RtRenderer& r = renderer();
   for (AoMethod m : {AoMethod::None, AoMethod::Screen, AoMethod::Darkening}) {
     r.render(c.geometry, cam, c.scene, m, nullptr);  // warm: first render of the size allocates
-    gpu::RtStats st;
+    rt::RtStats st;
     r.render(c.geometry, cam, c.scene, m, nullptr, &st);
     std::printf("[timing] crambin spacefill 1024x768 ao=%-9s upload %.4f geometry %.4f ao %.4f shade %.4f "
                 "readback %.4f total %.4f s (%s)\n",

@@ -34,8 +34,8 @@
 namespace ocular {
 namespace {
 
-using gpu::AoVolume;
-using gpu::RtRenderer;
+using rt::AoVolume;
+using rt::RtRenderer;
 
 RtRenderer& renderer() { return test::shared_rt_renderer(); }
 
@@ -46,9 +46,9 @@ constexpr double kPi = 3.14159265358979323846;
 // (4/3 pi r^3 or pi r^2 L, at the sphere center / cylinder midpoint) added to voxel
 // floor((c - origin) / voxel), divided by the voxel volume; summed in double.
 AoVolume cpu_ao_volume(const SceneGeometry& g, int resolution) {
-  gpu::AoVolumeParams params;
+  rt::AoVolumeParams params;
   params.resolution = resolution;
-  AoVolume v = gpu::ao_volume_layout(g.bounds(), params);
+  AoVolume v = rt::ao_volume_layout(g.bounds(), params);
   std::vector<double> acc(v.voxel_count(), 0.0);
   const double voxel3 = v.voxel_A * v.voxel_A * v.voxel_A;
   auto add = [&](const Vec3d& c, double volume) {
@@ -256,10 +256,10 @@ TEST(RtAo, MethodsDifferOnCrambinAndNoneIsOne) {
 
 
 struct ClBuilder {
-  gpu::ClContext cl;
-  gpu::AoVolumeBuilder builder{cl};
+  rt::ClContext cl;
+  rt::AoVolumeBuilder builder{cl};
   AoVolume build(const SceneGeometry& g, int resolution) {
-    gpu::AoVolumeParams p;
+    rt::AoVolumeParams p;
     p.resolution = resolution;
     return builder.build(g, p);
   }
@@ -332,7 +332,7 @@ TEST(RtAo, ParametersAreValidated) {
 }
 
 TEST(RtAo, KernelAndWeights) {
-  const std::vector<float> k = gpu::ssao_kernel(16);
+  const std::vector<float> k = rt::ssao_kernel(16);
   ASSERT_EQ(k.size(), 64u);
   for (int i = 0; i < 16; ++i) {
     const double len = std::sqrt(k[4 * i] * k[4 * i] + k[4 * i + 1] * k[4 * i + 1] + k[4 * i + 2] * k[4 * i + 2]);
@@ -340,12 +340,12 @@ TEST(RtAo, KernelAndWeights) {
     EXPECT_LE(len, 1.0 + 1e-6);
     EXPECT_GE(len, 0.1 - 1e-6);
   }
-  const std::vector<float> w = gpu::darkening_weights(8.0);
+  const std::vector<float> w = rt::darkening_weights(8.0);
   ASSERT_EQ(w.size(), 25u);  // ceil(3 sigma) + 1
   double sum = w[0];
   for (size_t i = 1; i < w.size(); ++i) sum += 2 * w[i];
   EXPECT_NEAR(sum, 1.0, 1e-6);
-  EXPECT_EQ(gpu::darkening_weights(0.0).size(), 1u);
+  EXPECT_EQ(rt::darkening_weights(0.0).size(), 1u);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // The rt backend draws Gaussian surfaces (density -> marching cubes -> mesh pass) into the
 // same G-buffer as the glyphs: a single atom's surface against a spacefill sphere of the
-// closed-form radius R = alpha sqrt(-2 ln I), through RtBackend with every AO method
+// closed-form radius R = alpha sqrt(-2 ln I), through Backend with every AO method
 // (coverage IoU, depth, normals, atom ids via validate/metrics/image_metrics.h compare_frames),
 // far from the origin, and surfaces mixed with glyphs. Skips without OpenCL and EGL
 // unless OCULAR_REQUIRE_GPU=1.
@@ -27,8 +27,8 @@ using namespace ocular;
 namespace {
 
 
-gpu::RtBackend& backend() {
-  static std::unique_ptr<gpu::RtBackend> b = std::make_unique<gpu::RtBackend>();
+rt::Backend& backend() {
+  static std::unique_ptr<rt::Backend> b = std::make_unique<rt::Backend>();
   return *b;
 }
 
@@ -71,9 +71,9 @@ TEST(RtGaussianSurfaceGpu, SingleAtomMatchesTheSphereOfItsRadius) {
       const Camera cam = camera_at(c, proj, 160, 120);
       Scene s = settings(160, 120);
       for (AoMethod m : {AoMethod::None, AoMethod::Object, AoMethod::Screen}) {
-        gpu::RtStats st;
-        const Frame mesh = backend().render(p.surface, cam, s, m, &st);
-        const Frame glyph = backend().render(p.sphere, cam, s, m);
+        rt::RtStats st;
+        const Frame mesh = backend().render(p.surface, cam, test::with_ao(s, m), s.render, &st);
+        const Frame glyph = backend().render(p.sphere, cam, test::with_ao(s, m), s.render);
         EXPECT_GT(st.mesh_triangles, 1000u);
         EXPECT_GT(st.density_s, 0.0);
         EXPECT_GT(st.mc_s, 0.0);
@@ -114,8 +114,8 @@ TEST(RtGaussianSurfaceGpu, CrambinSurfaceRendersWithGlyphsAndEveryAoMethod) {
   const Vec3d front = cam.eye() + cam.forward() * 10.0;
   g.spheres.push_back({front, 1.0, Rgb(1, 1, 1), 100000});
   for (AoMethod m : {AoMethod::None, AoMethod::Object, AoMethod::Screen, AoMethod::Darkening}) {
-    gpu::RtStats st;
-    const Frame f = backend().render(g, cam, scene, m, &st);
+    rt::RtStats st;
+    const Frame f = backend().render(g, cam, test::with_ao(scene, m), scene.render, &st);
     size_t surface_px = 0, glyph_px = 0;
     for (size_t q = 0; q < f.pixel_count(); ++q) {
       if (f.atom_id[q] == 100000) ++glyph_px;

@@ -25,13 +25,13 @@
 namespace ocular {
 namespace {
 
-gpu::RtBackend& backend() {
-  static std::unique_ptr<gpu::RtBackend> b = std::make_unique<gpu::RtBackend>();
+rt::Backend& backend() {
+  static std::unique_ptr<rt::Backend> b = std::make_unique<rt::Backend>();
   return *b;
 }
 
 // Both backends at 200 x 150, 1 sample, no AO, camera framing the surface; rt against ref.
-validate::ImageMetrics rt_against_ref(const SceneGeometry& g, gpu::RtStats* st = nullptr) {
+validate::ImageMetrics rt_against_ref(const SceneGeometry& g, rt::RtStats* st = nullptr) {
   Scene sc;
   sc.image.width = 200;
   sc.image.height = 150;
@@ -39,12 +39,12 @@ validate::ImageMetrics rt_against_ref(const SceneGeometry& g, gpu::RtStats* st =
   const Camera cam = make_camera(sc, g);
   EmbreeDevice dev;
   EmbreeScene es(dev, g);
-  ReferenceOptions ro;
+  RenderSpec ro;
   ro.spp = 1;
   ro.min_spp = 1;
   ro.ao_rays_per_sample = 1;
   const Frame ref = render_reference(es, cam, sc, ro);
-  const Frame rt = backend().render(g, cam, sc, AoMethod::None, st);
+  const Frame rt = backend().render(g, cam, test::with_ao(sc, AoMethod::None), sc.render, st);
   return validate::compare_frames(ref, rt);
 }
 
@@ -94,7 +94,7 @@ TEST(RtSesLarge, GroEL_1AON_NoArtifacts) {
   for (size_t k = 0; k < atoms.centers.size(); ++k)
     surf.atoms.push_back({atoms.centers[k], atoms.radii_A[k], Rgb(0.7f, 0.6f, 0.5f), int32_t(atoms.index[k])});
   g.ses_surfaces.push_back(surf);
-  gpu::RtStats st;
+  rt::RtStats st;
   const validate::ImageMetrics m = rt_against_ref(g, &st);
   ASSERT_TRUE(m.depth_p99_A && m.holes_px && m.speckles_px && m.nonfinite_px && m.coverage_iou);
   std::printf("{\"test\":\"rt_ses_1aon\",\"atoms\":%zu,\"coverage_iou\":%.6f,\"depth_p99_A\":%.3g,\"depth_max_A\":%.3g,"

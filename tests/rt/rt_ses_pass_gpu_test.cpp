@@ -9,9 +9,9 @@
 // atoms (concave patches, overlapping fixed probes), a spindle torus, orthographic views,
 // far from the origin; crambin at three probe radii (no NaN/inf, no holes the exact SES
 // covers, vdW silhouette covered, depth between the SAS and vdW hits, hits on the exact
-// SES, nothing of the SES in front of them); then through RtBackend with the OpenCL
+// SES, nothing of the SES in front of them); then through Backend with the OpenCL
 // Contour-Buildup (same image as the CPU patches, every AO method) and object-space AO's
-// self-occlusion correction for SES atoms. Skips without EGL (and OpenCL, for RtBackend)
+// self-occlusion correction for SES atoms. Skips without EGL (and OpenCL, for Backend)
 // unless OCULAR_REQUIRE_GPU=1.
 #include <gtest/gtest.h>
 
@@ -233,28 +233,28 @@ Scene settings(int w, int h) {
 
 struct Rendered {
   Frame frame;
-  gpu::RtStats stats;
-  gpu::SesPatchBuffers patches;
+  rt::RtStats stats;
+  rt::SesPatchBuffers patches;
   SesPatches cpu;
 };
 
 enum class Only { All, Convex, Saddle, Concave };
 
 // One kind of patch only: the others emptied (convex patches off by flagging every atom buried).
-gpu::SesPatchBuffers only(gpu::SesPatchBuffers b, Only which) {
+rt::SesPatchBuffers only(rt::SesPatchBuffers b, Only which) {
   if (which == Only::All) return b;
   if (which != Only::Convex)
-    for (gpu::SesAtomGpu& a : b.atoms) a.ids[3] |= 1;
+    for (rt::SesAtomGpu& a : b.atoms) a.ids[3] |= 1;
   if (which != Only::Saddle) b.tori.clear();
   if (which != Only::Concave) b.probes.clear();
   return b;
 }
 
-Frame render_buffers(const SesSurfacePrim& surf, const gpu::SesPatchBuffers& b, const Vec3d& local, const Camera& cam,
-                     gpu::RtStats* st, AoMethod method = AoMethod::None) {
+Frame render_buffers(const SesSurfacePrim& surf, const rt::SesPatchBuffers& b, const Vec3d& local, const Camera& cam,
+                     rt::RtStats* st, AoMethod method = AoMethod::None) {
   SceneGeometry g;
   g.ses_surfaces.push_back(surf);  // for the view's bounds only: RtRenderer draws RtMeshInput
-  gpu::RtMeshInput in;
+  rt::RtMeshInput in;
   in.ses.push_back({&b, local, 0});
   constexpr double kPi = 3.14159265358979323846;
   for (const SesAtom& a : surf.atoms) in.proxies.push_back({a.center, 4.0 / 3.0 * kPi * std::pow(a.radius_A, 3)});
@@ -265,7 +265,7 @@ Frame render_buffers(const SesSurfacePrim& surf, const gpu::SesPatchBuffers& b, 
 Vec3d view_origin(const SesSurfacePrim& surf, const Camera& cam) {
   SceneGeometry g;
   g.ses_surfaces.push_back(surf);
-  return gpu::make_rt_view(cam, g.bounds()).local_origin;
+  return rt::make_rt_view(cam, g.bounds()).local_origin;
 }
 
 // Renders `surf` with rt (SES pass only), buffers relative to `origin` (default: the view's).
@@ -387,7 +387,7 @@ void expect_matches_reference(const SesSurfacePrim& surf, const Camera& cam, dou
   const SesReference ref = make_reference(surf);
   const Vec3d local = view_origin(surf, cam);
   for (Only w : {Only::All, Only::Convex, Only::Saddle, Only::Concave}) {
-    gpu::RtStats st;
+    rt::RtStats st;
     const Frame f = render_buffers(surf, only(r.patches, w), local, cam, &st);
     size_t checked = 0;
     double worst = 0;
@@ -561,10 +561,10 @@ void check_crambin(double probe, int W, int H, bool timed) {
   const SesSurfacePrim& surf = g.ses_surfaces[0];
   ASSERT_GT(surf.atoms.size(), 300u);
   const Camera cam = make_camera(scene, g);
-  const Vec3d local = gpu::make_rt_view(cam, g.bounds()).local_origin;
+  const Vec3d local = rt::make_rt_view(cam, g.bounds()).local_origin;
   SesPatches cpu;
-  const gpu::SesPatchBuffers patches = test::ses_patches_from_cpu(surf, local, &cpu);
-  gpu::RtMeshInput in;
+  const rt::SesPatchBuffers patches = test::ses_patches_from_cpu(surf, local, &cpu);
+  rt::RtMeshInput in;
   in.ses.push_back({&patches, local, 0});
   for (const SesAtom& a : surf.atoms) in.proxies.push_back({a.center, 4.18879020478639 * a.radius_A * a.radius_A * a.radius_A});
   Scene s = settings(W, H);
@@ -572,7 +572,7 @@ void check_crambin(double probe, int W, int H, bool timed) {
   s.material = scene.material;
   SceneGeometry bounds_only;
   bounds_only.ses_surfaces = g.ses_surfaces;
-  gpu::RtStats st;
+  rt::RtStats st;
   Frame f = test::shared_rt_renderer().render(bounds_only, cam, s, AoMethod::None, nullptr, &in, &st);
   double best = kInf, best_geometry_all = kInf;
   double best_cpu_all = kInf;
@@ -626,11 +626,11 @@ void check_crambin(double probe, int W, int H, bool timed) {
   SesReference ref = make_reference(surf);
   std::vector<size_t> on_ray;
   for (Only w : {Only::All, Only::Convex, Only::Saddle, Only::Concave}) {
-    gpu::RtStats st2;
+    rt::RtStats st2;
     Frame fw = f;
     double best_geometry = w == Only::All ? best_geometry_all : kInf, best_cpu = w == Only::All ? best_cpu_all : kInf;
     if (w != Only::All) {
-      const gpu::SesPatchBuffers part = only(patches, w);
+      const rt::SesPatchBuffers part = only(patches, w);
       for (int k = 0; k < (timed ? 3 : 1); ++k) {
         const std::clock_t c0 = std::clock();
         fw = render_buffers(bounds_only.ses_surfaces[0], part, local, cam, &st2);
@@ -710,15 +710,15 @@ TEST(RtSesPassGpu, CrambinHasNoHolesAndLiesBetweenItsVdwAndSasSurfaces) {
   check_crambin(2.0, 320, 240, false);
 }
 
-// Through RtBackend: the OpenCL Contour-Buildup's patches drawn by the same pass agree
+// Through Backend: the OpenCL Contour-Buildup's patches drawn by the same pass agree
 // with the CPU decomposition's (coverage, depth, atom ids), and object-space AO runs with
 // the SES atoms as proxies.
 TEST(RtSesPassGpu, BackendBuildsThePatchesWithOpenCl) {
   std::string why;
-  bool ok = gpu::ClContext::available(&why);
-  if (ok) ok = gpu::EglContext::available(&why);
+  bool ok = rt::ClContext::available(&why);
+  if (ok) ok = rt::EglContext::available(&why);
   OCULAR_REQUIRE_DEVICE(ok, why);
-  static gpu::RtBackend backend;
+  static rt::Backend backend;
   Scene scene = scene_for_structure(test::scenes_dir() + "/structures/1crn.pdb", ReprType::Ses);
   load_scene_structures(scene);
   scene.image.width = 640;
@@ -739,15 +739,15 @@ TEST(RtSesPassGpu, BackendBuildsThePatchesWithOpenCl) {
     Scene s = settings(c.cam.width(), c.cam.height());
     s.aovs.ao = true;
     const SesSurfacePrim& surf = c.g->ses_surfaces[0];
-    gpu::RtStats cpu_st;
-    const gpu::SesPatchBuffers cpu_patches = test::ses_patches_from_cpu(surf, view_origin(surf, c.cam));
+    rt::RtStats cpu_st;
+    const rt::SesPatchBuffers cpu_patches = test::ses_patches_from_cpu(surf, view_origin(surf, c.cam));
     const Frame want = render_buffers(surf, cpu_patches, view_origin(surf, c.cam), c.cam, &cpu_st);
     for (AoMethod m : {AoMethod::None, AoMethod::Object, AoMethod::Screen, AoMethod::Darkening}) {
-      gpu::RtStats st;
-      Frame got = backend.render(*c.g, c.cam, s, m, &st);
+      rt::RtStats st;
+      Frame got = backend.render(*c.g, c.cam, test::with_ao(s, m), s.render, &st);
       double best_total = st.total_s, best_geometry = st.geometry_s, best_build = st.ses_build_s;
       for (int k = 0; k < 2; ++k) {  // steady state: the best of a few frames
-        got = backend.render(*c.g, c.cam, s, m, &st);
+        got = backend.render(*c.g, c.cam, test::with_ao(s, m), s.render, &st);
         best_total = std::min(best_total, st.total_s);
         best_geometry = std::min(best_geometry, st.geometry_s);
         best_build = std::min(best_build, st.ses_build_s);
@@ -789,10 +789,10 @@ TEST(RtSesPassGpu, BackendBuildsThePatchesWithOpenCl) {
 // (its fragments' primitive index must name its own proxy for the self-occlusion correction).
 TEST(RtSesPassGpu, ObjectAoTreatsSesAtomsAsTheirProxies) {
   std::string why;
-  bool ok = gpu::ClContext::available(&why);
-  if (ok) ok = gpu::EglContext::available(&why);
+  bool ok = rt::ClContext::available(&why);
+  if (ok) ok = rt::EglContext::available(&why);
   OCULAR_REQUIRE_DEVICE(ok, why);
-  static gpu::RtBackend backend;
+  static rt::Backend backend;
   const Vec3d c{0.3, -0.2, 0.1};
   const Rgb col(0.7f, 0.3f, 0.2f);
   SceneGeometry ses, glyph;
@@ -805,9 +805,9 @@ TEST(RtSesPassGpu, ObjectAoTreatsSesAtomsAsTheirProxies) {
   const Camera cam = camera_looking_at(c, {3, 4, 12});
   Scene s = settings(160, 120);
   s.aovs.ao = true;
-  gpu::RtStats st;
-  const Frame a = backend.render(ses, cam, s, AoMethod::Object, &st);
-  const Frame b = backend.render(glyph, cam, s, AoMethod::Object);
+  rt::RtStats st;
+  const Frame a = backend.render(ses, cam, test::with_ao(s, AoMethod::Object), s.render, &st);
+  const Frame b = backend.render(glyph, cam, test::with_ao(s, AoMethod::Object), s.render);
   size_t n = 0;
   double mae = 0, mean = 0;
   for (size_t q = 0; q < a.pixel_count(); ++q) {

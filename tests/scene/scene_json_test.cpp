@@ -64,7 +64,7 @@ auto fields(const Scene& s) {
 }
 auto fields(const MetricBound& b) { return std::make_tuple(b.method, b.metric, b.min, b.max); }
 auto fields(const ValidationSpec& v) {
-  return std::make_tuple(v.name, v.ao_methods, v.ref_target_error, v.ref_max_spp, v.ref_ao_rays_per_sample,
+  return std::make_tuple(v.name, v.ao_methods, v.reference.target_error, v.reference.spp, v.reference.ao_rays_per_sample,
                          v.silhouette_band_px, v.z_alpha);
 }
 template <typename T>
@@ -267,7 +267,7 @@ TEST(SceneJson, OutOfRangeValues) {
   EXPECT_EQ(error_of(with(R"(, "image": {"width": -3})")),
             "scene.json: $.image.width: must be an integer in 1..16384, got -3");
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "sas", "probe_radius_A": -1.4}])")),
-            "scene.json: $.representations[0].probe_radius_A: must be >= 0, got -1.4");
+            "scene.json: $.representations[0].probe_radius_A: must be between 0 and 100 A, got -1.4");
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "spacefill", "radius_scale": 0}])")),
             "scene.json: $.representations[0].radius_scale: must be > 0, got 0");
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "sticks", "stick_radius_A": -0.2}])")),
@@ -551,9 +551,9 @@ TEST(SceneJsonValidate, DefaultsWhenLeftOut) {
   EXPECT_EQ(v.name, "");
   EXPECT_EQ(v.ao_methods,
             (std::vector<AoMethod>{AoMethod::Object, AoMethod::Screen, AoMethod::Darkening, AoMethod::None}));
-  EXPECT_EQ(v.ref_target_error, 0.02);
-  EXPECT_EQ(v.ref_max_spp, 1024);
-  EXPECT_EQ(v.ref_ao_rays_per_sample, 8);
+  EXPECT_EQ(v.reference.target_error, 0.02);
+  EXPECT_EQ(v.reference.spp, 1024);
+  EXPECT_EQ(v.reference.ao_rays_per_sample, 8);
   EXPECT_EQ(v.silhouette_band_px, 1);
   EXPECT_EQ(v.z_alpha, 0.01);
   EXPECT_TRUE(v.expect.empty());
@@ -568,9 +568,9 @@ TEST(SceneJsonValidate, Values) {
                                 .validation;
   EXPECT_EQ(v.name, "n1");
   EXPECT_EQ(v.ao_methods, (std::vector<AoMethod>{AoMethod::Darkening, AoMethod::Object}));
-  EXPECT_EQ(v.ref_target_error, 0.005);
-  EXPECT_EQ(v.ref_max_spp, 4096);
-  EXPECT_EQ(v.ref_ao_rays_per_sample, 2);
+  EXPECT_EQ(v.reference.target_error, 0.005);
+  EXPECT_EQ(v.reference.spp, 4096);
+  EXPECT_EQ(v.reference.ao_rays_per_sample, 2);
   EXPECT_EQ(v.silhouette_band_px, 0);
   EXPECT_EQ(v.z_alpha, 0.05);
   ASSERT_EQ(v.expect.size(), 2u);

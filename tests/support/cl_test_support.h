@@ -10,14 +10,14 @@
 #define REQUIRE_CL()                                         \
   do {                                                       \
     std::string why_;                                        \
-    bool ok_ = ::ocular::gpu::ClContext::available(&why_);   \
+    bool ok_ = ::ocular::rt::ClContext::available(&why_);   \
     OCULAR_REQUIRE_DEVICE(ok_, why_);                        \
   } while (0)
 
 namespace ocular::test {
 
-inline gpu::ClContext& shared_cl_context() {
-  static std::unique_ptr<gpu::ClContext> c = std::make_unique<gpu::ClContext>();
+inline rt::ClContext& shared_cl_context() {
+  static std::unique_ptr<rt::ClContext> c = std::make_unique<rt::ClContext>();
   return *c;
 }
 

@@ -13,7 +13,7 @@
 #define REQUIRE_GL()                                   \
   do {                                                 \
     std::string why_;                                  \
-    bool ok_ = ::ocular::gpu::EglContext::available(&why_); \
+    bool ok_ = ::ocular::rt::EglContext::available(&why_); \
     OCULAR_REQUIRE_DEVICE(ok_, why_);                  \
   } while (0)
 
@@ -21,15 +21,21 @@
 #define REQUIRE_CL_AND_GL()                                         \
   do {                                                              \
     std::string why_;                                               \
-    bool ok_ = ::ocular::gpu::ClContext::available(&why_);          \
-    if (ok_) ok_ = ::ocular::gpu::EglContext::available(&why_);     \
+    bool ok_ = ::ocular::rt::ClContext::available(&why_);          \
+    if (ok_) ok_ = ::ocular::rt::EglContext::available(&why_);     \
     OCULAR_REQUIRE_DEVICE(ok_, why_);                               \
   } while (0)
 
 namespace ocular::test {
 
-inline gpu::RtRenderer& shared_rt_renderer() {
-  static std::unique_ptr<gpu::RtRenderer> r = std::make_unique<gpu::RtRenderer>();
+// The scene's settings with another AO method (rt::Backend renders settings.ao.method).
+inline Scene with_ao(Scene s, AoMethod m) {
+  s.ao.method = m;
+  return s;
+}
+
+inline rt::RtRenderer& shared_rt_renderer() {
+  static std::unique_ptr<rt::RtRenderer> r = std::make_unique<rt::RtRenderer>();
   return *r;
 }
 

@@ -21,7 +21,7 @@ inline void set4(float* d, const Vec3d& v, double w) {
   d[3] = float(w);
 }
 
-inline gpu::SesPatchBuffers ses_patches_from_cpu(const SesSurfacePrim& surf, const Vec3d& local_origin,
+inline rt::SesPatchBuffers ses_patches_from_cpu(const SesSurfacePrim& surf, const Vec3d& local_origin,
                                                  SesPatches* cpu_out = nullptr) {
   const double p = surf.probe_A;
   std::vector<Vec3d> centers;
@@ -31,11 +31,11 @@ inline gpu::SesPatchBuffers ses_patches_from_cpu(const SesSurfacePrim& surf, con
     radii.push_back(a.radius_A);
   }
   SesPatches P = ses_contour_buildup(centers, radii, p);
-  gpu::SesPatchBuffers b;
+  rt::SesPatchBuffers b;
   b.probe_A = p;
   const size_t n = centers.size();
   for (size_t k = 0; k < n; ++k) {
-    gpu::SesAtomGpu g{};
+    rt::SesAtomGpu g{};
     const double Rk = radii[k] + p;
     set4(g.center_radius, centers[k] - local_origin, radii[k]);
     g.color[0] = surf.atoms[k].color.r;
@@ -53,7 +53,7 @@ inline gpu::SesPatchBuffers ses_patches_from_cpu(const SesSurfacePrim& surf, con
         if (!(d < Rk + Rj) || d == 0) continue;
         const double a = (Rk * Rk + d * d - Rj * Rj) / (2 * Rk * d);
         if (a >= 1) continue;
-        gpu::SesCapGpu c{};
+        rt::SesCapGpu c{};
         set4(c.n_a, D / d, a);
         b.caps.push_back(c);
       }
@@ -67,7 +67,7 @@ inline gpu::SesPatchBuffers ses_patches_from_cpu(const SesSurfacePrim& surf, con
     const double cmin = std::min(std::cos(s.theta_i), std::cos(s.theta_j));
     const double bound = std::sqrt(std::max(rho * rho + p * p - 2 * rho * p * cmin, 0.0));
     for (const auto& arc : s.arcs) {
-      gpu::SesTorusGpu t{};
+      rt::SesTorusGpu t{};
       set4(t.center_rho, s.ring_center - local_origin, rho);
       set4(t.axis_p, s.axis, p);
       set4(t.e1_phi0, s.e1, arc.first);
@@ -91,7 +91,7 @@ inline gpu::SesPatchBuffers ses_patches_from_cpu(const SesSurfacePrim& surf, con
       ++count;
     }
     for (size_t k = 1; k + 1 < cc.atoms.size(); ++k) {
-      gpu::SesProbeGpu g{};
+      rt::SesProbeGpu g{};
       set4(g.center_p, cc.center - local_origin, p);
       g.atoms[0] = int32_t(cc.atoms[0]);
       g.atoms[1] = int32_t(cc.atoms[k]);

@@ -4,6 +4,7 @@
 // match a hand computation to ~1e-12 (the normalized kernels then sum to 1 / 0 exactly
 // enough that the feature pipeline reports ~0 on flat regions).
 #include "validate/metrics/flip.h"
+#include "common/base/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +16,6 @@
 namespace ocular::validate {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // ---- colour spaces -------------------------------------------------------------------
 

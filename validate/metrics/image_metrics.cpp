@@ -1,4 +1,5 @@
 #include "validate/metrics/image_metrics.h"
+#include "common/base/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,7 @@ namespace ocular::validate {
 
 namespace {
 
-constexpr double PI = 3.14159265358979323846;
+constexpr double PI = kPi;
 
 void check_plane(const char* frame_name, const char* plane, size_t size, size_t expected) {
   if (size != 0 && size != expected)
@@ -167,8 +168,9 @@ size_t benjamini_hochberg_rejections(std::vector<double> p, double alpha) {
 
 namespace {
 
-void artifact_counts(const Frame& ref, const Frame& test, const std::vector<uint8_t>& ca, const std::vector<uint8_t>& cb,
-                     const DifferenceMaps& maps, const CompareOptions& opt, ImageMetrics* m) {
+void artifact_counts(const Frame& ref, const Frame& test, const std::vector<uint8_t>& ca,
+                     const std::vector<uint8_t>& cb, const DifferenceMaps& maps, const CompareOptions& opt,
+                     ImageMetrics* m) {
   if (!(opt.speckle_depth_A > 0)) throw InputError("compare: speckle_depth_A must be > 0");
   const int w = ref.width, h = ref.height, r = opt.silhouette_band_px + 1;
   // Reference interior: the whole (2r+1)^2 square covered (summed-area table of coverage).
@@ -196,7 +198,8 @@ void artifact_counts(const Frame& ref, const Frame& test, const std::vector<uint
       if (!cb[p] && ca[p] && x - r >= 0 && y - r >= 0 && x + r < w && y + r < h) {
         const int64_t s = sat[size_t(y + r + 1) * size_t(w + 1) + size_t(x + r + 1)] -
                           sat[size_t(y - r) * size_t(w + 1) + size_t(x + r + 1)] -
-                          sat[size_t(y + r + 1) * size_t(w + 1) + size_t(x - r)] + sat[size_t(y - r) * size_t(w + 1) + size_t(x - r)];
+                          sat[size_t(y + r + 1) * size_t(w + 1) + size_t(x - r)] +
+                          sat[size_t(y - r) * size_t(w + 1) + size_t(x - r)];
         holes += s == int64_t(2 * r + 1) * (2 * r + 1);
       }
       if (outlier(p)) {

@@ -155,7 +155,8 @@ std::string area_table(const Json& areas) {
        "<th>exact s</th><th>peer s</th></tr>";
   for (const Json& a : areas) {
     if (a["surface"] == "gaussian") {
-      s << "<tr><td>" << a["representation"] << " (gaussian)</td><td>gaussian (I = " << value_text(a.value("isovalue", Json()))
+      s << "<tr><td>" << a["representation"]
+        << " (gaussian)</td><td>gaussian (I = " << value_text(a.value("isovalue", Json()))
         << ", H = " << value_text(a.value("spacing_A", Json())) << " Å)</td><td>" << a["atoms"]
         << "</td><td></td><td colspan=\"2\">no exact area</td><td colspan=\"5\">";
       for (const Json& m : a["meshes"])
@@ -181,8 +182,9 @@ std::string area_table(const Json& areas) {
           << "</td><td></td>";
       } else {
         s << "<td>pymol " << html_escape(p.value("version", "")) << " " << html_escape(p["method"].get<std::string>())
-          << "</td><td>" << fmt(p["area_A2"].get<double>(), "%.4f") << "</td><td>" << fmt(p.value("rel_diff", 0.0), "%+.2e")
-          << "</td><td>" << value_text(a.value("exact_time_s", Json())) << "</td><td>" << value_text(p["time_s"]) << "</td>";
+          << "</td><td>" << fmt(p["area_A2"].get<double>(), "%.4f") << "</td><td>"
+          << fmt(p.value("rel_diff", 0.0), "%+.2e") << "</td><td>" << value_text(a.value("exact_time_s", Json()))
+          << "</td><td>" << value_text(p["time_s"]) << "</td>";
       }
       s << "</tr>";
       continue;

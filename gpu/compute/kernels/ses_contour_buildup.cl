@@ -50,26 +50,7 @@
 
 #define OCULAR_SES_TWO_PI 6.28318530717958647692f
 
-typedef struct {
-  float4 center_radius;
-  float4 color;
-  int4 ids;
-} SesAtomOut;
-
-typedef struct {
-  float4 center_rho;
-  float4 axis_p;
-  float4 e1_phi0;
-  float4 e2_phi1;
-  float4 theta;
-  int4 ids;
-} SesTorusOut;
-
-typedef struct {
-  float4 center_p;
-  int4 atoms;
-  int4 counts;
-} SesProbeOut;
+#include "../../layout/ses_patch_layout.h"
 
 // A unit vector perpendicular to n: n crossed with the coordinate axis of the smallest
 // |component| of n.
@@ -193,8 +174,8 @@ bool ses_exposed(float3 x, global const float4* caps, uint base, const ushort* l
 // The circle of slot `item`: counts (write == 0) or writes (write != 0) its patches.
 void ses_circle(uint item, global const float4* atoms, global const int* nbr_idx, global const float4* nbr_cap,
                 global const uint* nbr_count, global const int* atom_flags, global const uchar* nbr_dup, uint maxn,
-                float probe, global int* error_atom, int write, global SesTorusOut* tori, uint torus_base,
-                global SesProbeOut* probes, uint probe_base, uint* n_tori, uint* n_probes, uint* n_arcs) {
+                float probe, global int* error_atom, int write, global SesTorusGpu* tori, uint torus_base,
+                global SesProbeGpu* probes, uint probe_base, uint* n_tori, uint* n_probes, uint* n_arcs) {
   *n_tori = 0u;
   *n_probes = 0u;
   *n_arcs = 0u;
@@ -252,7 +233,7 @@ void ses_circle(uint item, global const float4* atoms, global const int* nbr_idx
       ang[cnt++] = atan2(dot(v, e2), dot(v, e1));
       if (emit && j < l) {
         if (write) {
-          SesProbeOut P;
+          SesProbeGpu P;
           P.center_p = (float4)(ck.xyz + ck.w * x[h], probe);
           P.atoms = (int4)((int)k, j, l, 0);
           P.counts = (int4)(0);
@@ -284,7 +265,7 @@ void ses_circle(uint item, global const float4* atoms, global const int* nbr_idx
   if (cnt == 0u) {
     if (ses_exposed(a * nv + sa * e1, nbr_cap, base, lst, nl, s, &hint)) {
       if (emit && write) {
-        SesTorusOut T;
+        SesTorusGpu T;
         T.center_rho = (float4)(center, rho);
         T.axis_p = (float4)(nv, probe);
         T.e1_phi0 = (float4)(e1, 0.0f);
@@ -304,7 +285,7 @@ void ses_circle(uint item, global const float4* atoms, global const int* nbr_idx
       const float3 xm = a * nv + sa * (cos(tm) * e1 + sin(tm) * e2);
       if (!ses_exposed(xm, nbr_cap, base, lst, nl, s, &hint)) continue;
       if (emit && write) {
-        SesTorusOut T;
+        SesTorusGpu T;
         T.center_rho = (float4)(center, rho);
         T.axis_p = (float4)(nv, probe);
         T.e1_phi0 = (float4)(e1, t0);
@@ -328,7 +309,7 @@ kernel void ses_arc_count(global const float4* atoms, global const int* nbr_idx,
   const uint item = (uint)get_global_id(0);
   uint nt, np, na;
   ses_circle(item, atoms, nbr_idx, nbr_cap, nbr_count, atom_flags, nbr_dup, maxn, probe, error_atom, 0,
-             (global SesTorusOut*)0, 0u, (global SesProbeOut*)0, 0u, &nt, &np, &na);
+             (global SesTorusGpu*)0, 0u, (global SesProbeGpu*)0, 0u, &nt, &np, &na);
   torus_counts[item] = nt;
   probe_counts[item] = np;
   arc_counts[item] = na;
@@ -339,7 +320,7 @@ kernel void ses_arc_write(global const float4* atoms, global const int* nbr_idx,
                           uint maxn, uint items, float probe, global int* error_atom,
                           global const uint* torus_offsets, global const uint* probe_offsets,
                           global const uint* torus_counts, global const uint* probe_counts,
-                          global SesTorusOut* tori, global SesProbeOut* probes) {
+                          global SesTorusGpu* tori, global SesProbeGpu* probes) {
   OCULAR_GUARD(items);
   const uint item = (uint)get_global_id(0);
   if (torus_counts[item] == 0u && probe_counts[item] == 0u) return;
@@ -370,12 +351,12 @@ kernel void ses_atom_status(global const uint* nbr_count, global int* atom_flags
 kernel void ses_atoms_write(global const float4* atoms, global const float* radii, global const float4* colors,
                             global const int* atom_ids, global const int* atom_flags, global const uint* cap_counts,
                             global const uint* cap_offsets, global const float4* nbr_cap, uint maxn, uint n,
-                            global SesAtomOut* out_atoms, global float4* out_caps) {
+                            global SesAtomGpu* out_atoms, global float4* out_caps) {
   OCULAR_GUARD(n);
   const uint k = (uint)get_global_id(0);
   const float4 A = atoms[k];
   const uint m = cap_counts[k], off = cap_offsets[k];
-  SesAtomOut o;
+  SesAtomGpu o;
   o.center_radius = (float4)(A.xyz, radii[k]);
   o.color = (float4)(colors[k].xyz, A.w);
   o.ids = (int4)(atom_ids[k], (int)off, (int)m, atom_flags[k] & 1);
@@ -393,7 +374,7 @@ kernel void ses_atoms_write(global const float4* atoms, global const float* radi
 // P.counts.x = count, overlap centers (xyz, 0) at offsets[i].
 void ses_overlaps(uint i, global const float4* atoms, global const uint* cell_atoms, global const uint* cell_start,
                   int4 cell_dims, float4 grid_origin_inv_cell, int reach, uint n, uint maxn,
-                  global const uint* probe_offsets, uint n_probes, float probe, global SesProbeOut* probes,
+                  global const uint* probe_offsets, uint n_probes, float probe, global SesProbeGpu* probes,
                   int write, global uint* counts, global const uint* offsets, global float4* out) {
   const float3 P = probes[i].center_p.xyz;
   const float two_p = 2.0f * probe, two_p2 = two_p * two_p;
@@ -434,7 +415,7 @@ void ses_overlaps(uint i, global const float4* atoms, global const uint* cell_at
 kernel void ses_overlap_count(global const float4* atoms, global const uint* cell_atoms, global const uint* cell_start,
                               int4 cell_dims, float4 grid_origin_inv_cell, int reach, uint n, uint maxn,
                               global const uint* probe_offsets, uint n_probes, float probe,
-                              global SesProbeOut* probes, global uint* counts) {
+                              global SesProbeGpu* probes, global uint* counts) {
   OCULAR_GUARD(n_probes);
   ses_overlaps((uint)get_global_id(0), atoms, cell_atoms, cell_start, cell_dims, grid_origin_inv_cell, reach, n, maxn,
                probe_offsets, n_probes, probe, probes, 0, counts, (global const uint*)0, (global float4*)0);
@@ -443,7 +424,7 @@ kernel void ses_overlap_count(global const float4* atoms, global const uint* cel
 kernel void ses_overlap_write(global const float4* atoms, global const uint* cell_atoms, global const uint* cell_start,
                               int4 cell_dims, float4 grid_origin_inv_cell, int reach, uint n, uint maxn,
                               global const uint* probe_offsets, uint n_probes, float probe,
-                              global SesProbeOut* probes, global const uint* offsets, global float4* out) {
+                              global SesProbeGpu* probes, global const uint* offsets, global float4* out) {
   OCULAR_GUARD(n_probes);
   ses_overlaps((uint)get_global_id(0), atoms, cell_atoms, cell_start, cell_dims, grid_origin_inv_cell, reach, n, maxn,
                probe_offsets, n_probes, probe, probes, 1, (global uint*)0, offsets, out);

@@ -11,7 +11,7 @@ uniform int prim_base;
 flat in int v_cyl;
 
 void main() {
-  Cylinder c = cylinders[v_cyl];
+  CylinderGpu c = cylinders[v_cyl];
   vec3 o, d;
   camera_ray(gl_FragCoord.xy, o, d);
   float t;

@@ -13,7 +13,7 @@ flat out int v_cyl;
 const float MARGIN = 1.001;
 
 void main() {
-  Cylinder c = cylinders[gl_InstanceID];
+  CylinderGpu c = cylinders[gl_InstanceID];
   v_cyl = gl_InstanceID;
   vec3 p0 = c.p0_radius.xyz, p1 = c.p1.xyz;
   float r = c.p0_radius.w;

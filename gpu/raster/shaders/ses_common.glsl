@@ -2,31 +2,11 @@
 // the three SES glyph kinds share. Positions are local to the buffers' own origin;
 // `ses_shift` (buffers' origin minus the view's local origin, formed in double on the
 // host) moves them into the View block's frame (0 when the two agree).
-struct SesAtom {
-  vec4 center_radius;  // xyz center, w van der Waals radius r
-  vec4 color;          // rgb albedo, w SAS radius
-  ivec4 ids;           // x atom id, y first cap, z cap count, w flags (bit 0: buried)
-};
-struct SesCap {
-  vec4 n_a;            // xyz unit axis, w a (exposed iff dot(u, n) <= a)
-};
-struct SesTorus {
-  vec4 center_rho;
-  vec4 axis_p;
-  vec4 e1_phi0;
-  vec4 e2_phi1;
-  vec4 theta;          // x theta_i, y theta_j, z bounding radius
-  ivec4 ids;           // x atom i, y atom j
-};
-struct SesProbe {
-  vec4 center_p;
-  ivec4 atoms;         // xyz atoms, w first overlap
-  ivec4 counts;        // x overlap count
-};
-layout(std430, binding = 3) readonly buffer SesAtoms { SesAtom ses_atoms[]; };
-layout(std430, binding = 4) readonly buffer SesCaps { SesCap ses_caps[]; };
-layout(std430, binding = 5) readonly buffer SesTori { SesTorus ses_tori[]; };
-layout(std430, binding = 6) readonly buffer SesProbes { SesProbe ses_probes[]; };
+#include "../../layout/ses_patch_layout.h"
+layout(std430, binding = 3) readonly buffer SesAtoms { SesAtomGpu ses_atoms[]; };
+layout(std430, binding = 4) readonly buffer SesCaps { SesCapGpu ses_caps[]; };
+layout(std430, binding = 5) readonly buffer SesTori { SesTorusGpu ses_tori[]; };
+layout(std430, binding = 6) readonly buffer SesProbes { SesProbeGpu ses_probes[]; };
 layout(std430, binding = 7) readonly buffer SesOverlaps { vec4 ses_overlaps[]; };
 
 uniform vec3 ses_shift;
@@ -38,7 +18,7 @@ const float SES_PI = 3.14159265358979;
 // |x - center|^2 = rho^2 + p^2 - 2 rho p cos(theta), largest at the theta end with the
 // smallest cosine; the spindle part beyond the axis is closer still. No larger than the
 // builder's theta.z when that is set.
-float ses_torus_bound(SesTorus T) {
+float ses_torus_bound(SesTorusGpu T) {
   float rho = T.center_rho.w, p = T.axis_p.w;
   float c = min(cos(T.theta.x), cos(T.theta.y));
   float r = sqrt(max(rho * rho + p * p - 2.0 * rho * p * c, 0.0)) * 1.0005 + 1e-4 * (rho + p);
@@ -51,7 +31,7 @@ float ses_torus_bound(SesTorus T) {
 // (plus a little) of its middle; for arcs under pi the center moves out along the middle
 // direction. Holds everything the fragment shader can accept. `box`: z range (x, y) and
 // largest distance to the axis (z) of the patch, with a margin.
-void ses_saddle_glyph_sphere(SesTorus T, out vec3 center, out float radius, out vec3 box) {
+void ses_saddle_glyph_sphere(SesTorusGpu T, out vec3 center, out float radius, out vec3 box) {
   float rho = T.center_rho.w, p = T.axis_p.w;
   float ti = T.theta.x, tj = T.theta.y;
   float cmax = (ti <= 0.0 && tj >= 0.0) ? 1.0 : max(cos(ti), cos(tj));

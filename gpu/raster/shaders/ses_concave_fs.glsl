@@ -18,7 +18,7 @@ vec3 contact_dir(int atom, vec3 q) {
 }
 
 void main() {
-  SesProbe P = ses_probes[v_index];
+  SesProbeGpu P = ses_probes[v_index];
   vec3 q = P.center_p.xyz + ses_shift;
   float p = P.center_p.w;
   vec3 o, d;
@@ -58,7 +58,7 @@ void main() {
     if (cut) continue;
     float a0 = dot(u, d0), a1 = dot(u, d1), a2 = dot(u, d2);
     int atom = a0 >= a1 && a0 >= a2 ? P.atoms.x : (a1 >= a2 ? P.atoms.y : P.atoms.z);
-    SesAtom A = ses_atoms[atom];
+    SesAtomGpu A = ses_atoms[atom];
     write_gbuffer(o, d, t, -u, A.color.rgb, A.ids.x, prim_base + atom);
     return;
   }

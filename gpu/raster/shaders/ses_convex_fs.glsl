@@ -14,7 +14,7 @@ flat in vec4 v_bound;
 const float CAP_EPS = 2e-4;  // keep a sliver under the saddle's edge: no cracks at the seam
 
 void main() {
-  SesAtom a = ses_atoms[v_index];
+  SesAtomGpu a = ses_atoms[v_index];
   vec3 c = a.center_radius.xyz + ses_shift;
   float r = a.center_radius.w;
   vec3 o, d;

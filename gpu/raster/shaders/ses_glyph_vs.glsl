@@ -21,7 +21,7 @@ void main() {
   vec3 c;
   float r;
   if (ses_kind == 0) {
-    SesAtom a = ses_atoms[gl_InstanceID];
+    SesAtomGpu a = ses_atoms[gl_InstanceID];
     if ((a.ids.w & 1) != 0) {
       gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
       return;
@@ -33,7 +33,7 @@ void main() {
     ses_saddle_glyph_sphere(ses_tori[gl_InstanceID], c, r, box);
     v_saddle = vec4(box, ses_torus_bound(ses_tori[gl_InstanceID]));
   } else {
-    SesProbe P = ses_probes[gl_InstanceID];
+    SesProbeGpu P = ses_probes[gl_InstanceID];
     vec3 q = P.center_p.xyz;
     vec3 d0 = normalize(ses_atoms[P.atoms.x].center_radius.xyz - q);
     vec3 d1 = normalize(ses_atoms[P.atoms.y].center_radius.xyz - q);

@@ -20,7 +20,7 @@ const float PHI_EPS = 2e-4;    // rad: neighbouring arcs and concave patches ove
 const float THETA_EPS = 2e-4;  // rad
 
 void main() {
-  SesTorus T = ses_tori[v_index];
+  SesTorusGpu T = ses_tori[v_index];
   vec3 C = T.center_rho.xyz + ses_shift;
   vec3 ax = T.axis_p.xyz, e1 = T.e1_phi0.xyz, e2 = T.e2_phi1.xyz;
   float Rb = v_saddle.w;
@@ -91,7 +91,7 @@ void main() {
     vec3 nl = vec3(q, 0.0) - X;
     vec3 nw = normalize(nl.x * e1 + nl.y * e2 + nl.z * ax);
     int atom = th < 0.0 ? T.ids.x : T.ids.y;
-    SesAtom A = ses_atoms[atom];
+    SesAtomGpu A = ses_atoms[atom];
     write_gbuffer(o, d, tc + Rb * x, nw, A.color.rgb, A.ids.x, prim_base + atom);
     return;
   }

@@ -17,7 +17,7 @@ flat out int v_atom_id;
 flat out int v_prim;
 
 void main() {
-  Sphere s = spheres[gl_InstanceID];
+  SphereGpu s = spheres[gl_InstanceID];
   vec3 c = s.center_radius.xyz;
   float r = s.center_radius.w;
   v_center_radius = s.center_radius;

@@ -1,14 +1,7 @@
 // The camera as the rt backend sees it (std140 block filled by rt_view.cpp): positions
 // are relative to the local origin (the center of the geometry's bounds), so a molecule
 // far from the world origin keeps full float precision.
-layout(std140, binding = 0) uniform View {
-  vec4 eye;        // xyz: eye (local); w: 1 orthographic, 0 perspective
-  vec4 forward;    // xyz: unit view direction; w: tan(fov_y / 2)
-  vec4 right;      // xyz: unit right; w: aspect = width / height
-  vec4 up;         // xyz: unit up; w: orthographic half height (A)
-  vec4 image;      // width, height (pixels), near, far (view depth, A)
-  mat4 view_proj;  // local position -> clip space, consistent with camera_ray()
-} view;
+#include "../../layout/view_layout.h"
 
 bool view_is_ortho() { return view.eye.w > 0.5; }
 

@@ -1,0 +1,28 @@
+#include "cpu_ref/ref_backend.h"
+
+#include "cpu_ref/render/embree_scene.h"
+#include "cpu_ref/render/reference_renderer.h"
+
+namespace ocular::ref {
+
+struct Backend::Impl {
+  EmbreeDevice device;
+};
+
+Backend::Backend() : impl_(std::make_unique<Impl>()) {}
+Backend::~Backend() = default;
+
+Frame Backend::render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings,
+                      const RenderSpec& spec, Stats* stats, const RenderOptions& options) {
+  const EmbreeScene scene(impl_->device, geometry, options.meshes);
+  ReferenceStats rs;
+  Frame frame = render_reference(scene, camera, settings, spec, &rs, options.interrupter);
+  if (stats) {
+    static_cast<ReferenceStats&>(*stats) = rs;
+    stats->bvh_build_s = scene.build_seconds();
+    stats->primitives = scene.primitive_count();
+  }
+  return frame;
+}
+
+}  // namespace ocular::ref
