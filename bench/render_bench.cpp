@@ -216,7 +216,8 @@ json equal_error(const Options& opt, const StructureInfo& info, const EmbreeScen
     j["ocular_cpu_s"] = r6(f.cpu);
     j["speed_ratio"] = r6(t.run.wall_s / f.wall);
     j["cpu_ratio"] = r6(t.run.cpu_s / f.cpu);
-    std::fprintf(stderr, "  equal error %s: Tachyon %d spp RMSE %.5f; Ocular %d AO spp RMSE %.5f: ratio %.2f (CPU %.2f)\n",
+    std::fprintf(stderr, "  equal error %s: Tachyon %d spp RMSE %.5f; Ocular %d AO spp RMSE %.5f: ratio %.2f "
+                         "(CPU %.2f)\n",
                  info.name.c_str(), t.samples, target, found * K, f.rmse, t.run.wall_s / f.wall, t.run.cpu_s / f.cpu);
   }
   j["loadavg_1m"] = loadavg_1m();

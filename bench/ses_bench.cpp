@@ -218,7 +218,8 @@ int main(int argc, char** argv) {
       }
     }
     // Frame times.
-    for (const std::string& p0 : {std::string("scenes/structures/1crn.pdb"), std::string("scenes/structures/1af6.pdb")}) {
+    for (const std::string& p0 :
+         {std::string("scenes/structures/1crn.pdb"), std::string("scenes/structures/1af6.pdb")}) {
       const Atoms a = load(resolve_source_path(p0, OCULAR_SOURCE_DIR));
       SceneGeometry g;
       g.ses_surfaces.push_back(surface_of(a, 1.4));

@@ -219,7 +219,8 @@ int run_ses_area(const AreaArgs& args) {
   }
   std::printf("structure: %s (model %d)\n", args.path.c_str(), args.model);
   std::printf("surface: ses (solvent-excluded: probe %.4g A rolled over the atom spheres)\n", probe_A);
-  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(args.radii).c_str(), m.fallback_radii);
+  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(args.radii).c_str(),
+              m.fallback_radii);
   std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), m.atoms.size(), m.structure_atoms);
   std::printf("method: exact (Contour-Buildup patches: convex, saddle, concave; double precision)\n");
   if (args.per_atom) print_per_atom(s, m);
@@ -297,7 +298,8 @@ int run_area(const AreaArgs& args) {
     std::printf("surface: sas (solvent-accessible: atom radius + probe %.4g A)\n", probe_A);
   else
     std::printf("surface: vdw (van der Waals: atom radius, no probe)\n");
-  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(args.radii).c_str(), m.fallback_radii);
+  std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(args.radii).c_str(),
+              m.fallback_radii);
   std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), m.atoms.size(), m.structure_atoms);
   std::printf("method: exact (arcs of the exposed cap boundaries, Stokes on each sphere, double precision)\n");
   if (args.per_atom) print_per_atom(s, m);
@@ -330,7 +332,8 @@ Runner add_area_command(CLI::App& app) {
   cmd->add_option("--radius-scale", args->radius_scale,
                   "Gaussian width / atom radius (--surface gaussian only) [default: 1.0]");
   cmd->add_option("--isovalue", args->isovalue, "Density isovalue (--surface gaussian only) [default: 0.5]");
-  cmd->add_option("--mesher", args->mesher, "gaussian: vdb (OpenVDB volumeToMesh, CPU), rt (OpenCL marching cubes) or both")
+  cmd->add_option("--mesher", args->mesher, "gaussian: vdb (OpenVDB volumeToMesh, CPU), rt (OpenCL marching "
+                                            "cubes) or both")
       ->capture_default_str();
   cmd->add_option("--export-mesh", args->export_mesh, "gaussian: write the (first) mesh as .ply or .obj");
   cmd->add_option("--export-vdb", args->export_vdb,

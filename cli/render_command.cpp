@@ -73,12 +73,14 @@ Scene make_scene(const RenderArgs& args) {
       scene.representations[0].type = t;
     }
   } else if (ends_with(args.input, ".json")) {
-    if (!args.repr.empty()) throw InputError("--repr applies to a structure file, not to a scene: set it in " + args.input);
+    if (!args.repr.empty())
+      throw InputError("--repr applies to a structure file, not to a scene: set it in " + args.input);
     scene = load_scene_file(args.input);
   } else {
     ReprType t = ReprType::Spacefill;
     if (!args.repr.empty() && !parse_repr_type(args.repr, &t))
-      throw InputError("--repr '" + args.repr + "': unknown representation (spacefill, sas, sticks, ball-and-stick, gaussian, ses)");
+      throw InputError("--repr '" + args.repr + "': unknown representation (spacefill, sas, sticks, "
+                                                "ball-and-stick, gaussian, ses)");
     scene = scene_for_structure(args.input, t);
   }
   if (args.spp) {
@@ -137,7 +139,8 @@ void print_rt_stats(const rt::Stats& st) {
                st.upload_s, st.ao_volume_s, st.geometry_s, st.ao_pass_s, st.shade_s, st.readback_s, st.total_s,
                st.gl_renderer.c_str(), st.cl_device.empty() ? "" : "; CL ", st.cl_device.c_str());
   if (st.ses_convex + st.ses_tori + st.ses_probes > 0)
-    std::fprintf(stderr, "ocular: stats: SES Contour-Buildup (OpenCL) %.4f s; %zu convex, %zu saddle, %zu concave patches\n",
+    std::fprintf(stderr, "ocular: stats: SES Contour-Buildup (OpenCL) %.4f s; %zu convex, %zu saddle, %zu "
+                         "concave patches\n",
                  st.ses_build_s, st.ses_convex, st.ses_tori, st.ses_probes);
 }
 #endif
@@ -145,7 +148,8 @@ void print_rt_stats(const rt::Stats& st) {
 int run_render(const RenderArgs& args) {
   const bool rt = args.backend == "rt";
   if (args.backend != "ref" && !rt)
-    throw InputError("--backend '" + args.backend + "': expected ref (Embree reference) or rt (OpenCL/OpenGL real time)");
+    throw InputError("--backend '" + args.backend + "': expected ref (Embree reference) or rt (OpenCL/OpenGL "
+                                                    "real time)");
   if (args.threads < 0) throw InputError("--threads must be >= 0");
   const auto limit = limit_threads(args.threads);
 
@@ -155,7 +159,8 @@ int run_render(const RenderArgs& args) {
 
   Scene scene = make_scene(args);
   if (!rt && !args.ao.empty() && scene.ao.method != AoMethod::Ray && scene.ao.method != AoMethod::None)
-    throw InputError("--ao " + args.ao + " is a real-time approximation: use it with --backend rt (ref renders ray AO)");
+    throw InputError("--ao " + args.ao + " is a real-time approximation: use it with --backend rt (ref renders "
+                                         "ray AO)");
   if (rt && !args.ao.empty() && scene.ao.method == AoMethod::Ray)
     throw InputError("--ao ray is the reference's: use --backend ref, or --ao object|screen|darkening|none with rt");
   load_scene_structures(scene);
@@ -198,7 +203,8 @@ int run_render(const RenderArgs& args) {
     frame = backend.render(geometry, camera, scene, scene.render, &rs, opt);
     bar.finish();
     if (args.stats) print_ref_stats(rs);
-    std::snprintf(buf, sizeof buf, "%zu primitives, %d spp max, AO stderr mean %.4f max %.4f%s, BVH %.3f s, render %.2f s",
+    std::snprintf(buf, sizeof buf, "%zu primitives, %d spp max, AO stderr mean %.4f max %.4f%s, BVH %.3f s, "
+                                   "render %.2f s",
                   rs.primitives, rs.max_spp_taken, rs.ao_stderr_mean, rs.ao_stderr_max,
                   rs.stopped_by_time ? ", stopped by time budget" : (rs.converged ? ", target error reached" : ""),
                   rs.bvh_build_s, rs.render_seconds);
@@ -240,7 +246,8 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT");
   cmd->add_option("--seed", args->seed, "Random seed (same seed, same image, any thread count)");
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
-  cmd->add_option("--repr", args->repr, "Representation for a structure file: spacefill, sas, sticks, ball-and-stick, gaussian, ses");
+  cmd->add_option("--repr", args->repr, "Representation for a structure file: spacefill, sas, sticks, "
+                                        "ball-and-stick, gaussian, ses");
   cmd->add_option("--ao", args->ao,
                   "Ambient occlusion: ray (ref: true Monte-Carlo), object|screen|darkening (rt approximations), none");
   cmd->add_option("--ao-distance", args->ao_distance, "Occlusion range in A, or inf (unbounded)");

@@ -11,7 +11,10 @@ cmake --build build -j"$jobs"
 # PoCL and Mesa are installed above: the real-time (gpu) tests must run, not skip.
 OCULAR_REQUIRE_GPU=1 ctest --test-dir build --output-on-failure -j"$jobs"
 if [ "${OCULAR_SKIP_SANITIZER:-0}" != "1" ]; then
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOCULAR_SANITIZE=ON -DOCULAR_BUILD_BENCH=OFF
+  # -O1 -g1 (line tables: stack traces keep file and line): the instrumented OpenVDB and
+  # gemmi templates compile about a third faster than at -O2 -g (the build dominates CI).
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+    -DOCULAR_SANITIZE=ON -DOCULAR_BUILD_BENCH=OFF
   # Only what the fast tests need (the gpu tests run above, against PoCL and llvmpipe).
   # One executable per room and label (tests/CMakeLists.txt): <room>_fast_tests.
   fast_tests=$(for f in tests/*/*_test.cpp; do

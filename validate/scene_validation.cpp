@@ -172,7 +172,8 @@ SceneValidation validate_scene(Scene scene, const std::string& name, const std::
   if (opt.seed) scene.render.seed = *opt.seed;
   std::vector<AoMethod> methods;
   for (AoMethod m : spec.ao_methods)
-    if (opt.only_methods.empty() || std::find(opt.only_methods.begin(), opt.only_methods.end(), m) != opt.only_methods.end())
+    if (opt.only_methods.empty() ||
+        std::find(opt.only_methods.begin(), opt.only_methods.end(), m) != opt.only_methods.end())
       methods.push_back(m);
   if (methods.empty()) throw InputError(name + ": none of the requested AO methods is listed by the scene");
 
@@ -292,7 +293,8 @@ SceneValidation validate_scene(Scene scene, const std::string& name, const std::
     if (!d.ao_diff.empty()) hm.ao_error = histogram(d.ao_diff, -0.5, 0.5, 50);
     out.html.methods.push_back(std::move(hm));
   }
-  if (!geometry.gaussian_surfaces.empty()) j["mesh_decomposition"] = mesh_decomposition(geometry, camera, rt_camera, scene, ref, rt);
+  if (!geometry.gaussian_surfaces.empty())
+    j["mesh_decomposition"] = mesh_decomposition(geometry, camera, rt_camera, scene, ref, rt);
   j["pass"] = out.pass;
   return out;
 }

@@ -266,7 +266,8 @@ GaussianImplicit::GaussianImplicit(const GaussianSurfacePrim& s, const Vec3d& fr
                       i1 = std::min<int64_t>(cx_ - 1, int64_t(qhi.x));
         const int64_t j0 = std::max<int64_t>(0, int64_t(std::floor(qlo.y))),
                       j1 = std::min<int64_t>(cy_ - 1, int64_t(qhi.y));
-        const int64_t k0 = std::max<int64_t>(0, int64_t(std::floor(qlo.z))), k1 = std::min<int64_t>(cz_ - 1, int64_t(qhi.z));
+        const int64_t k0 = std::max<int64_t>(0, int64_t(std::floor(qlo.z))),
+                      k1 = std::min<int64_t>(cz_ - 1, int64_t(qhi.z));
         for (int64_t ck = k0; ck <= k1; ++ck)
           for (int64_t cj = j0; cj <= j1; ++cj)
             for (int64_t ci = i0; ci <= i1; ++ci) {

@@ -207,7 +207,8 @@ void gather_atoms(std::vector<AtomResult>& per_atom, double p, SesPatches* out) 
     out->cutting_begin[i + 1] = out->cutting_begin[i] + uint32_t(out->buried[i] ? 0 : per_atom[i].cutting.size());
   out->cutting.reserve(out->cutting_begin[n]);
   for (size_t i = 0; i < n; ++i)
-    if (!out->buried[i]) out->cutting.insert(out->cutting.end(), per_atom[i].cutting.begin(), per_atom[i].cutting.end());
+    if (!out->buried[i])
+      out->cutting.insert(out->cutting.end(), per_atom[i].cutting.begin(), per_atom[i].cutting.end());
   for (size_t i = 0; i < n; ++i) {
     for (auto& s : per_atom[i].saddles) out->saddles.push_back(std::move(s));
     for (auto& c : per_atom[i].concave) out->concave.push_back(std::move(c));
@@ -231,7 +232,8 @@ void probe_overlaps_and_checks(const BuildContext& ctx, const std::vector<AtomRe
     atom_saddles[out->saddles[k].i].push_back(uint32_t(k));
     atom_saddles[out->saddles[k].j].push_back(uint32_t(k));
   }
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, out->concave.size(), 16), [&](const tbb::blocked_range<size_t>& range) {
+  using Range = tbb::blocked_range<size_t>;
+  tbb::parallel_for(Range(0, out->concave.size(), 16), [&](const Range& range) {
     std::vector<uint32_t> cand, near_atoms, arcs_seen;
     std::vector<Vec3d> samples;
     for (size_t k = range.begin(); k != range.end(); ++k) {

@@ -54,7 +54,8 @@ void check_input(const std::vector<Vec3d>& centers, const std::vector<double>& r
   }
   if (!(probe >= 0) || !std::isfinite(probe))
     throw InputError("SES level set: the probe radius must be >= 0 and finite");
-  if (!(voxel > 0) || !std::isfinite(voxel)) throw InputError("SES level set: the voxel size must be a positive number");
+  if (!(voxel > 0) || !std::isfinite(voxel)) throw InputError("SES level set: the voxel size must be a "
+                                                              "positive number");
   if (half_width < 3 || half_width > 64)
     throw InputError("SES level set: the narrow band half width must be 3 to 64 voxels, not " +
                      std::to_string(half_width));

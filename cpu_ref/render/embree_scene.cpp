@@ -110,7 +110,8 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geomet
       v[4 * i + 0] = float(ls.c.x);
       v[4 * i + 1] = float(ls.c.y);
       v[4 * i + 2] = float(ls.c.z);
-      v[4 * i + 3] = float(ls.r * (1 + 1e-6) + 1e-6 * std::max({std::fabs(ls.c.x), std::fabs(ls.c.y), std::fabs(ls.c.z)}));
+      v[4 * i + 3] =
+          float(ls.r * (1 + 1e-6) + 1e-6 * std::max({std::fabs(ls.c.x), std::fabs(ls.c.y), std::fabs(ls.c.z)}));
     }
     rtcCommitGeometry(g);
     sphere_geom_ = rtcAttachGeometry(scene_, g);
@@ -214,7 +215,9 @@ void EmbreeScene::cylinder_bounds_cb(const RTCBoundsFunctionArguments* args) {
   // Round outwards so the float box contains the double one.
   auto down = [](double x) { return std::nextafter(float(x), -std::numeric_limits<float>::infinity()); };
   auto up = [](double x) { return std::nextafter(float(x), std::numeric_limits<float>::infinity()); };
-  args->bounds_o->lower_x = down(b.lo.x); args->bounds_o->lower_y = down(b.lo.y); args->bounds_o->lower_z = down(b.lo.z);
+  args->bounds_o->lower_x = down(b.lo.x);
+  args->bounds_o->lower_y = down(b.lo.y);
+  args->bounds_o->lower_z = down(b.lo.z);
   args->bounds_o->upper_x = up(b.hi.x); args->bounds_o->upper_y = up(b.hi.y); args->bounds_o->upper_z = up(b.hi.z);
 }
 

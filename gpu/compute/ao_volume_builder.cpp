@@ -151,25 +151,14 @@ void AoVolumeBuilder::build(const SceneGeometry& geometry, const AoVolumeParams&
     q.enqueueFillBuffer(saturated_, zero, 0, mask_words * sizeof(cl_uint), nullptr, &first);
     if (needs_clear) q.enqueueFillBuffer(grid_, zero, 0, grid_cap_);
     if (ns) {
-      splat_spheres_.setArg(0, spheres_);
-      splat_spheres_.setArg(1, ns);
-      splat_spheres_.setArg(2, dims);
-      splat_spheres_.setArg(3, grid_);
-      splat_spheres_.setArg(4, saturated_);
+      set_args(splat_spheres_, spheres_, ns, dims, grid_, saturated_);
       q.enqueueNDRangeKernel(splat_spheres_, cl::NullRange, cl::NDRange(round_up(ns)), cl::NDRange(group_));
     }
     if (nc) {
-      splat_cylinders_.setArg(0, cylinders_);
-      splat_cylinders_.setArg(1, nc);
-      splat_cylinders_.setArg(2, dims);
-      splat_cylinders_.setArg(3, grid_);
-      splat_cylinders_.setArg(4, saturated_);
+      set_args(splat_cylinders_, cylinders_, nc, dims, grid_, saturated_);
       q.enqueueNDRangeKernel(splat_cylinders_, cl::NullRange, cl::NDRange(round_up(nc)), cl::NDRange(group_));
     }
-    resolve_.setArg(0, grid_);
-    resolve_.setArg(1, saturated_);
-    resolve_.setArg(2, nv);
-    resolve_.setArg(3, density_);
+    set_args(resolve_, grid_, saturated_, nv, density_);
     q.enqueueNDRangeKernel(resolve_, cl::NullRange, cl::NDRange(round_up((voxels + 3) / 4)), cl::NDRange(group_),
                            nullptr, &last);
     if (!prof) {

@@ -27,4 +27,16 @@ cl::Program build_program_from_source(const ClContext& cl, const std::string& so
 // program's kernel `name`; DeviceError naming the kernel when it does not exist.
 cl::Kernel make_kernel(const cl::Program& program, const char* name);
 
+// Sets consecutive arguments of `k` from index `first`; returns the index after the last.
+template <typename... Args>
+cl_uint set_args_at(cl::Kernel& k, cl_uint first, const Args&... args) {
+  (k.setArg(first++, args), ...);
+  return first;
+}
+// Sets the arguments of `k` in order, from index 0.
+template <typename... Args>
+void set_args(cl::Kernel& k, const Args&... args) {
+  set_args_at(k, 0, args...);
+}
+
 }  // namespace ocular::rt

@@ -36,11 +36,7 @@ uint32_t ExclusiveScan::run(const cl::Buffer& data, size_t n) {
     for (size_t l = 0; l < nlevels; ++l) {
       const cl::Buffer& in = l == 0 ? data : levels_[l - 1];
       const cl_uint chunks = cl_uint(sizes[l + 1]);
-      scan_.setArg(0, in);
-      scan_.setArg(1, cl_uint(sizes[l]));
-      scan_.setArg(2, kChunk);
-      scan_.setArg(3, chunks);
-      scan_.setArg(4, levels_[l]);
+      set_args(scan_, in, cl_uint(sizes[l]), kChunk, chunks, levels_[l]);
       q.enqueueNDRangeKernel(scan_, cl::NullRange, cl::NDRange(round_up(chunks, 64)), cl::NDRange(64));
     }
     // The top level holds one value: the total. Scanning it would give 0; read it first.
@@ -59,10 +55,7 @@ uint32_t ExclusiveScan::run(const cl::Buffer& data, size_t n) {
     // so l runs from nlevels - 2 down to 0, each using the level above, already final.
     for (size_t l = nlevels - 1; l-- > 0;) {
       const cl::Buffer& target = l == 0 ? data : levels_[l - 1];
-      add_.setArg(0, target);
-      add_.setArg(1, cl_uint(sizes[l]));
-      add_.setArg(2, kChunk);
-      add_.setArg(3, levels_[l]);
+      set_args(add_, target, cl_uint(sizes[l]), kChunk, levels_[l]);
       q.enqueueNDRangeKernel(add_, cl::NullRange, cl::NDRange(round_up(sizes[l], 64)), cl::NDRange(64));
     }
     q.finish();

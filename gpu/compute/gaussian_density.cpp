@@ -133,19 +133,10 @@ void GaussianDensity::compute(const GaussianSurfacePrim& s, const GaussianDensit
     cdims.s[0] = cd[0], cdims.s[1] = cd[1], cdims.s[2] = cd[2], cdims.s[3] = 0;
     dims.s[0] = cl_int(layout_.nx), dims.s[1] = cl_int(layout_.ny), dims.s[2] = cl_int(layout_.nz), dims.s[3] = 0;
     int arg = 0;
-    k.setArg(arg++, atoms_);
-    k.setArg(arg++, cell_start_);
-    k.setArg(arg++, cdims);
-    k.setArg(arg++, cl_float(cell_A));
-    k.setArg(arg++, cl_float(H));
-    k.setArg(arg++, dims);
-    k.setArg(arg++, cl_float(0.5 * s.cutoff_sigmas * s.cutoff_sigmas));
-    k.setArg(arg++, density_);
+    arg = set_args_at(k, arg, atoms_, cell_start_, cdims, cl_float(cell_A), cl_float(H), dims,
+                      cl_float(0.5 * s.cutoff_sigmas * s.cutoff_sigmas), density_);
     if (o.attributes) {
-      k.setArg(arg++, colors_);
-      k.setArg(arg++, atom_ids_);
-      k.setArg(arg++, colors_out_);
-      k.setArg(arg++, atoms_out_);
+      arg = set_args_at(k, arg, colors_, atom_ids_, colors_out_, atoms_out_);
     }
     // Work-groups of 8 x 8 x 1 runs (a tile of one z slice).
     const size_t runs = size_t((layout_.nx + C - 1) / C);

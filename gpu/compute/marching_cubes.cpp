@@ -61,12 +61,7 @@ TriangleMesh MarchingCubes::extract(const GaussianDensity& density, double isova
     dims.s[0] = cl_int(L.nx), dims.s[1] = cl_int(L.ny), dims.s[2] = cl_int(L.nz), dims.s[3] = 0;
     ensure(cases_, cases_cap_, ncubes);
     ensure(flags_, flags_cap_, ncubes * sizeof(cl_uint));
-    classify_.setArg(0, density.density_buffer());
-    classify_.setArg(1, dims);
-    classify_.setArg(2, cl_float(isovalue));
-    classify_.setArg(3, cl_uint(ncubes));
-    classify_.setArg(4, cases_);
-    classify_.setArg(5, flags_);
+    set_args(classify_, density.density_buffer(), dims, cl_float(isovalue), cl_uint(ncubes), cases_, flags_);
     q.enqueueNDRangeKernel(classify_, cl::NullRange, cl::NDRange(round_up(ncubes, kGroup)), cl::NDRange(kGroup));
     step = "scanning the active cubes";
     const uint32_t nactive = scan_.run(flags_, ncubes);
@@ -78,11 +73,7 @@ TriangleMesh MarchingCubes::extract(const GaussianDensity& density, double isova
       step = "compacting the active cubes";
       ensure(active_, active_cap_, size_t(nactive) * sizeof(cl_uint));
       ensure(counts_, counts_cap_, size_t(nactive) * sizeof(cl_uint));
-      compact_.setArg(0, cases_);
-      compact_.setArg(1, flags_);
-      compact_.setArg(2, cl_uint(ncubes));
-      compact_.setArg(3, active_);
-      compact_.setArg(4, counts_);
+      set_args(compact_, cases_, flags_, cl_uint(ncubes), active_, counts_);
       q.enqueueNDRangeKernel(compact_, cl::NullRange, cl::NDRange(round_up(ncubes, kGroup)), cl::NDRange(kGroup));
       step = "scanning the vertex counts";
       const uint32_t nverts = scan_.run(counts_, nactive);
@@ -96,23 +87,10 @@ TriangleMesh MarchingCubes::extract(const GaussianDensity& density, double isova
         ensure(colors_, colors_cap_, size_t(nverts) * 3 * sizeof(cl_float));
         ensure(atoms_, atoms_cap_, size_t(nverts) * sizeof(cl_int));
       }
-      int k = 0;
-      emit_.setArg(k++, density.density_buffer());
-      emit_.setArg(k++, dims);
-      emit_.setArg(k++, cl_float(isovalue));
-      emit_.setArg(k++, cl_float(L.spacing_A));
-      emit_.setArg(k++, active_);
-      emit_.setArg(k++, counts_);
-      emit_.setArg(k++, cases_);
-      emit_.setArg(k++, cl_uint(nactive));
-      emit_.setArg(k++, attrs ? density.color_buffer() : dummy_);
-      emit_.setArg(k++, attrs ? density.atom_buffer() : dummy_);
-      emit_.setArg(k++, cl_int(attrs ? 1 : 0));
-      emit_.setArg(k++, positions_);
-      emit_.setArg(k++, normals_);
-      emit_.setArg(k++, attrs ? colors_ : dummy_);
-      emit_.setArg(k++, attrs ? atoms_ : dummy_);
-      emit_.setArg(k++, keys_);
+      set_args(emit_, density.density_buffer(), dims, cl_float(isovalue), cl_float(L.spacing_A), active_, counts_,
+               cases_, cl_uint(nactive), attrs ? density.color_buffer() : dummy_,
+               attrs ? density.atom_buffer() : dummy_, cl_int(attrs ? 1 : 0), positions_, normals_,
+               attrs ? colors_ : dummy_, attrs ? atoms_ : dummy_, keys_);
       q.enqueueNDRangeKernel(emit_, cl::NullRange, cl::NDRange(round_up(nactive, kGroup)), cl::NDRange(kGroup));
       q.finish();
       st.device_s = seconds_since(t0);

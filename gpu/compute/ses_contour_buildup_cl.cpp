@@ -252,20 +252,8 @@ SesPatchBuffers SesContourBuildupCl::Impl::run(const SesSurfacePrim& surf, const
       b_nbr_idx = buf("b_nbr_idx", n * maxn * sizeof(cl_int));
       b_nbr_cap = buf("b_nbr_cap", n * maxn * sizeof(cl_float4));
       b_dup = buf("b_dup", n * maxn);
-      int a = 0;
-      K0.neighbors.setArg(a++, b_atoms);
-      K0.neighbors.setArg(a++, b_cell_atoms);
-      K0.neighbors.setArg(a++, b_cell_start);
-      K0.neighbors.setArg(a++, cdims);
-      K0.neighbors.setArg(a++, gorg);
-      K0.neighbors.setArg(a++, cl_float(kCoincidentA));
-      K0.neighbors.setArg(a++, cl_uint(n));
-      K0.neighbors.setArg(a++, maxn);
-      K0.neighbors.setArg(a++, b_nbr_idx);
-      K0.neighbors.setArg(a++, b_nbr_cap);
-      K0.neighbors.setArg(a++, b_nbr_count);
-      K0.neighbors.setArg(a++, b_flags);
-      K0.neighbors.setArg(a++, b_dup);
+      set_args(K0.neighbors, b_atoms, b_cell_atoms, b_cell_start, cdims, gorg, cl_float(kCoincidentA), cl_uint(n), maxn,
+               b_nbr_idx, b_nbr_cap, b_nbr_count, b_flags, b_dup);
       launch(q, K0.neighbors, n);
       q.enqueueReadBuffer(b_nbr_count, CL_TRUE, 0, n * sizeof(cl_uint), counts.data());
       const auto mx = std::max_element(counts.begin(), counts.end());
@@ -295,20 +283,8 @@ SesPatchBuffers SesContourBuildupCl::Impl::run(const SesSurfacePrim& surf, const
     const cl_int err_init = INT_MAX;
     q.enqueueWriteBuffer(b_err, CL_FALSE, 0, sizeof(cl_int), &err_init);
     {
-      int a = 0;
-      K.arc_count.setArg(a++, b_atoms);
-      K.arc_count.setArg(a++, b_nbr_idx);
-      K.arc_count.setArg(a++, b_nbr_cap);
-      K.arc_count.setArg(a++, b_nbr_count);
-      K.arc_count.setArg(a++, b_flags);
-      K.arc_count.setArg(a++, b_dup);
-      K.arc_count.setArg(a++, maxn);
-      K.arc_count.setArg(a++, cl_uint(items));
-      K.arc_count.setArg(a++, cl_float(probe));
-      K.arc_count.setArg(a++, b_err);
-      K.arc_count.setArg(a++, b_tcount);
-      K.arc_count.setArg(a++, b_pcount);
-      K.arc_count.setArg(a++, b_acount);
+      set_args(K.arc_count, b_atoms, b_nbr_idx, b_nbr_cap, b_nbr_count, b_flags, b_dup, maxn, cl_uint(items),
+               cl_float(probe), b_err, b_tcount, b_pcount, b_acount);
       launch(q, K.arc_count, items);
     }
     cl_int err_atom = INT_MAX;
@@ -330,33 +306,13 @@ SesPatchBuffers SesContourBuildupCl::Impl::run(const SesSurfacePrim& surf, const
     cl::Buffer b_probes = buf("b_probes", size_t(nprobes) * sizeof(SesProbeGpu));
     if (ntori + nprobes > 0) {
       int a = 0;
-      K.arc_write.setArg(a++, b_atoms);
-      K.arc_write.setArg(a++, b_nbr_idx);
-      K.arc_write.setArg(a++, b_nbr_cap);
-      K.arc_write.setArg(a++, b_nbr_count);
-      K.arc_write.setArg(a++, b_flags);
-      K.arc_write.setArg(a++, b_dup);
-      K.arc_write.setArg(a++, maxn);
-      K.arc_write.setArg(a++, cl_uint(items));
-      K.arc_write.setArg(a++, cl_float(probe));
-      K.arc_write.setArg(a++, b_err);
-      K.arc_write.setArg(a++, b_toff);
-      K.arc_write.setArg(a++, b_poff);
-      K.arc_write.setArg(a++, b_tcount);
-      K.arc_write.setArg(a++, b_pcount);
-      K.arc_write.setArg(a++, b_tori);
-      K.arc_write.setArg(a++, b_probes);
+      a = set_args_at(K.arc_write, a, b_atoms, b_nbr_idx, b_nbr_cap, b_nbr_count, b_flags, b_dup, maxn, cl_uint(items),
+                      cl_float(probe), b_err, b_toff, b_poff, b_tcount, b_pcount, b_tori, b_probes);
       launch(q, K.arc_write, items);
     }
     cl::Buffer b_capc = buf("b_capc", n * sizeof(cl_uint)), b_capoff = buf("b_capoff", n * sizeof(cl_uint));
     {
-      int a = 0;
-      K.atom_status.setArg(a++, b_nbr_count);
-      K.atom_status.setArg(a++, b_flags);
-      K.atom_status.setArg(a++, b_acount);
-      K.atom_status.setArg(a++, maxn);
-      K.atom_status.setArg(a++, cl_uint(n));
-      K.atom_status.setArg(a++, b_capc);
+      set_args(K.atom_status, b_nbr_count, b_flags, b_acount, maxn, cl_uint(n), b_capc);
       launch(q, K.atom_status, n);
     }
     q.enqueueCopyBuffer(b_capc, b_capoff, 0, 0, n * sizeof(cl_uint));
@@ -364,19 +320,8 @@ SesPatchBuffers SesContourBuildupCl::Impl::run(const SesSurfacePrim& surf, const
     cl::Buffer b_out_atoms = buf("b_out_atoms", n * sizeof(SesAtomGpu));
     cl::Buffer b_out_caps = buf("b_out_caps", size_t(ncaps) * sizeof(SesCapGpu));
     {
-      int a = 0;
-      K.atoms_write.setArg(a++, b_atoms);
-      K.atoms_write.setArg(a++, b_radii);
-      K.atoms_write.setArg(a++, b_colors);
-      K.atoms_write.setArg(a++, b_ids);
-      K.atoms_write.setArg(a++, b_flags);
-      K.atoms_write.setArg(a++, b_capc);
-      K.atoms_write.setArg(a++, b_capoff);
-      K.atoms_write.setArg(a++, b_nbr_cap);
-      K.atoms_write.setArg(a++, maxn);
-      K.atoms_write.setArg(a++, cl_uint(n));
-      K.atoms_write.setArg(a++, b_out_atoms);
-      K.atoms_write.setArg(a++, b_out_caps);
+      set_args(K.atoms_write, b_atoms, b_radii, b_colors, b_ids, b_flags, b_capc, b_capoff, b_nbr_cap, maxn, cl_uint(n),
+               b_out_atoms, b_out_caps);
       launch(q, K.atoms_write, n);
     }
     q.finish();
@@ -393,18 +338,8 @@ SesPatchBuffers SesContourBuildupCl::Impl::run(const SesSurfacePrim& surf, const
       cl::Buffer b_ooff = buf("b_ooff", size_t(nprobes) * sizeof(cl_uint));
       auto set_common = [&](cl::Kernel& k) {
         int a = 0;
-        k.setArg(a++, b_atoms);
-        k.setArg(a++, b_cell_atoms);
-        k.setArg(a++, b_cell_start);
-        k.setArg(a++, cdims);
-        k.setArg(a++, gorg);
-        k.setArg(a++, cl_int(reach));
-        k.setArg(a++, cl_uint(n));
-        k.setArg(a++, maxn);
-        k.setArg(a++, b_poff);
-        k.setArg(a++, cl_uint(nprobes));
-        k.setArg(a++, cl_float(probe));
-        k.setArg(a++, b_probes);
+        a = set_args_at(k, a, b_atoms, b_cell_atoms, b_cell_start, cdims, gorg, cl_int(reach), cl_uint(n), maxn, b_poff,
+                        cl_uint(nprobes), cl_float(probe), b_probes);
         return a;
       };
       int a = set_common(K.overlap_count);

@@ -10,16 +10,10 @@
 
 #include "cpu_ref/exact/ses_contour_buildup.h"
 #include "common/scene/ses_surface.h"
+#include "gpu/layout/pack_float4.h"
 #include "gpu/layout/ses_patches_gpu.h"
 
 namespace ocular::test {
-
-inline void set4(float* d, const Vec3d& v, double w) {
-  d[0] = float(v.x);
-  d[1] = float(v.y);
-  d[2] = float(v.z);
-  d[3] = float(w);
-}
 
 inline rt::SesPatchBuffers ses_patches_from_cpu(const SesSurfacePrim& surf, const Vec3d& local_origin,
                                                  SesPatches* cpu_out = nullptr) {
@@ -37,7 +31,7 @@ inline rt::SesPatchBuffers ses_patches_from_cpu(const SesSurfacePrim& surf, cons
   for (size_t k = 0; k < n; ++k) {
     rt::SesAtomGpu g{};
     const double Rk = radii[k] + p;
-    set4(g.center_radius, centers[k] - local_origin, radii[k]);
+    rt::pack_float4(g.center_radius, centers[k] - local_origin, radii[k]);
     g.color[0] = surf.atoms[k].color.r;
     g.color[1] = surf.atoms[k].color.g;
     g.color[2] = surf.atoms[k].color.b;
@@ -54,7 +48,7 @@ inline rt::SesPatchBuffers ses_patches_from_cpu(const SesSurfacePrim& surf, cons
         const double a = (Rk * Rk + d * d - Rj * Rj) / (2 * Rk * d);
         if (a >= 1) continue;
         rt::SesCapGpu c{};
-        set4(c.n_a, D / d, a);
+        rt::pack_float4(c.n_a, D / d, a);
         b.caps.push_back(c);
       }
     g.ids[2] = int32_t(b.caps.size()) - g.ids[1];
@@ -68,10 +62,10 @@ inline rt::SesPatchBuffers ses_patches_from_cpu(const SesSurfacePrim& surf, cons
     const double bound = std::sqrt(std::max(rho * rho + p * p - 2 * rho * p * cmin, 0.0));
     for (const auto& arc : s.arcs) {
       rt::SesTorusGpu t{};
-      set4(t.center_rho, s.ring_center - local_origin, rho);
-      set4(t.axis_p, s.axis, p);
-      set4(t.e1_phi0, s.e1, arc.first);
-      set4(t.e2_phi1, s.e2, arc.second);
+      rt::pack_float4(t.center_rho, s.ring_center - local_origin, rho);
+      rt::pack_float4(t.axis_p, s.axis, p);
+      rt::pack_float4(t.e1_phi0, s.e1, arc.first);
+      rt::pack_float4(t.e2_phi1, s.e2, arc.second);
       t.theta[0] = float(s.theta_i);
       t.theta[1] = float(s.theta_j);
       t.theta[2] = float(bound * 1.001 + 1e-4);
@@ -92,7 +86,7 @@ inline rt::SesPatchBuffers ses_patches_from_cpu(const SesSurfacePrim& surf, cons
     }
     for (size_t k = 1; k + 1 < cc.atoms.size(); ++k) {
       rt::SesProbeGpu g{};
-      set4(g.center_p, cc.center - local_origin, p);
+      rt::pack_float4(g.center_p, cc.center - local_origin, p);
       g.atoms[0] = int32_t(cc.atoms[0]);
       g.atoms[1] = int32_t(cc.atoms[k]);
       g.atoms[2] = int32_t(cc.atoms[k + 1]);

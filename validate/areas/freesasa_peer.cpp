@@ -37,8 +37,8 @@ void write_peer_pdb(const std::string& path, const std::vector<Vec3d>& c, const 
 
 }  // namespace
 
-Json freesasa_area(const std::vector<Vec3d>& c, const std::vector<double>& r_rounded, const std::vector<std::string>& el,
-                   double probe, int slices, std::string* note) {
+Json freesasa_area(const std::vector<Vec3d>& c, const std::vector<double>& r_rounded,
+                   const std::vector<std::string>& el, double probe, int slices, std::string* note) {
   if (!have_freesasa()) {
     *note = "freesasa is not installed (Debian package freesasa)";
     return nullptr;

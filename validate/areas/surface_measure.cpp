@@ -73,7 +73,8 @@ void measure_ses(const Structure& s, const MeasureOptions& opt, SurfaceMeasure* 
     lo.mesh = false;
     const SesLevelSet ls = ses_level_set(c, m->radii_A, m->probe_A, voxel, 3, lo);
     m->level_sets.push_back({voxel, ls.area_A2, ls.volume_A3, ls.seconds});
-    if (m->level_sets.size() == 2) m->level_set_extrapolated_A2 = 2 * ls.area_A2 - previous;  // first order, voxel halved
+    if (m->level_sets.size() == 2)
+      m->level_set_extrapolated_A2 = 2 * ls.area_A2 - previous;  // first order, voxel halved
     previous = ls.area_A2;
   }
   if (!opt.pymol) {
@@ -135,7 +136,8 @@ void measure_gaussian(const Structure& s, const Representation& rep, const std::
       m->notes.push_back(std::string("rt mesher unavailable: ") + e.what());
     }
 #else
-    const std::string why = "rt mesher unavailable: this ocular was built without the real-time backend (OCULAR_WITH_RT=OFF)";
+    const std::string why = "rt mesher unavailable: this ocular was built without the real-time backend "
+                            "(OCULAR_WITH_RT=OFF)";
     if (!opt.rt_failure_is_note) throw DeviceError(why);
     m->notes.push_back(why);
 #endif
@@ -168,7 +170,8 @@ std::optional<SurfaceKind> surface_of(ReprType t) {
 SurfaceMeasure measure_surface(const Scene& scene, size_t representation, const MeasureOptions& opt) {
   const Representation& rep = scene.representations.at(representation);
   const std::optional<SurfaceKind> kind = surface_of(rep.type);
-  if (!kind) throw InputError(std::string("surface areas: a ") + to_string(rep.type) + " representation defines no surface");
+  if (!kind) throw InputError(std::string("surface areas: a ") + to_string(rep.type) + " representation "
+                                                                                       "defines no surface");
   const StructureSource& src = scene.structures.at(size_t(rep.structure));
   if (!src.data) throw InputError("surface areas: structure not loaded: " + src.path);
   const Structure& s = *src.data;

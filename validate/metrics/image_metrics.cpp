@@ -207,7 +207,8 @@ void artifact_counts(const Frame& ref, const Frame& test, const std::vector<uint
         for (int dy = -1; dy <= 1 && isolated; ++dy)
           for (int dx = -1; dx <= 1 && isolated; ++dx) {
             const int xx = x + dx, yy = y + dy;
-            if ((dx || dy) && xx >= 0 && yy >= 0 && xx < w && yy < h) isolated = !outlier(size_t(yy) * size_t(w) + size_t(xx));
+            if ((dx || dy) && xx >= 0 && yy >= 0 && xx < w && yy < h)
+              isolated = !outlier(size_t(yy) * size_t(w) + size_t(xx));
           }
         speckles += isolated;
       }

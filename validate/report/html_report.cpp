@@ -120,7 +120,8 @@ std::string metric_table(const Json& scene) {
   const Json& methods = scene["methods"];
   s << "<table class=\"metrics\"><tr><th>metric</th>";
   for (const Json& m : methods)
-    s << "<th>" << html_escape(m["ao_method"].get<std::string>()) << (m["pass"].get<bool>() ? " ✔" : " ✘") << "</th>";
+    s << "<th>" << html_escape(m["ao_method"].get<std::string>()) << (m["pass"].get<bool>() ? " ✔" : " ✘")
+      << "</th>";
   s << "</tr>";
   std::vector<std::string> keys;
   if (!methods.empty())
@@ -160,8 +161,8 @@ std::string area_table(const Json& areas) {
         << ", H = " << value_text(a.value("spacing_A", Json())) << " Å)</td><td>" << a["atoms"]
         << "</td><td></td><td colspan=\"2\">no exact area</td><td colspan=\"5\">";
       for (const Json& m : a["meshes"])
-        s << html_escape(m["mesher"].get<std::string>()) << " mesh " << fmt(m["area_A2"].get<double>(), "%.4f") << " Å² ("
-          << m["triangles"] << " triangles, " << fmt(m["time_s"].get<double>(), "%.3f") << " s); ";
+        s << html_escape(m["mesher"].get<std::string>()) << " mesh " << fmt(m["area_A2"].get<double>(), "%.4f")
+          << " Å² (" << m["triangles"] << " triangles, " << fmt(m["time_s"].get<double>(), "%.3f") << " s); ";
       if (a.contains("rel_diff_rt_vs_vdb")) s << "rt vs vdb " << fmt(a["rel_diff_rt_vs_vdb"].get<double>(), "%+.2e");
       if (a.contains("note")) s << html_escape(a["note"].get<std::string>());
       s << "</td></tr>";
@@ -178,8 +179,8 @@ std::string area_table(const Json& areas) {
       s << "</td>";
       const Json& p = a.value("peer", Json());
       if (p.is_null()) {
-        s << "<td colspan=\"3\">" << html_escape(a.value("peer_note", "")) << "</td><td>" << value_text(a.value("exact_time_s", Json()))
-          << "</td><td></td>";
+        s << "<td colspan=\"3\">" << html_escape(a.value("peer_note", "")) << "</td><td>"
+          << value_text(a.value("exact_time_s", Json())) << "</td><td></td>";
       } else {
         s << "<td>pymol " << html_escape(p.value("version", "")) << " " << html_escape(p["method"].get<std::string>())
           << "</td><td>" << fmt(p["area_A2"].get<double>(), "%.4f") << "</td><td>"
@@ -320,7 +321,8 @@ std::string html_report(const Json& report, const std::vector<HtmlScene>& scenes
     s << "</tr>";
     for (size_t f = 0; f < hs.reference.size(); ++f) {
       s << "<tr><td>" << figure(hs.reference[f]) << "</td>";
-      for (const HtmlMethod& hm : hs.methods) s << "<td>" << (f < hm.images.size() ? figure(hm.images[f]) : "") << "</td>";
+      for (const HtmlMethod& hm : hs.methods)
+        s << "<td>" << (f < hm.images.size() ? figure(hm.images[f]) : "") << "</td>";
       s << "</tr>";
     }
     s << "</table>\n";
@@ -328,7 +330,8 @@ std::string html_report(const Json& report, const std::vector<HtmlScene>& scenes
       const Json& m = sc["methods"][k];
       const HtmlMethod& hm = hs.methods[k];
       s << "<h3>Differences, AO method <code>" << html_escape(m["ao_method"].get<std::string>()) << "</code> "
-        << (m["pass"].get<bool>() ? "<span class=\"verdict ok\">pass</span>" : "<span class=\"verdict bad\">FAIL</span>")
+        << (m["pass"].get<bool>() ? "<span class=\"verdict ok\">pass</span>" : "<span class=\"verdict "
+                                                                               "bad\">FAIL</span>")
         << "</h3>\n";
       if (!m["violations"].empty()) {
         s << "<ul class=\"viol\">";
