@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "common/scene/color_scheme.h"
 #include "common/scene/default_scene.h"
 #include "common/chem/element_data.h"
+#include "common/chem/protor_radii.h"
 #include "common/base/error.h"
 #include "common/scene/representation.h"
 #include "common/render/framing.h"
@@ -243,6 +245,50 @@ TEST(TriangleMesh, AreaOfATetrahedronAndOffsets) {
   EXPECT_NEAR(mesh_area_A2(m), 1.5 + std::sqrt(3.0) / 2, 1e-12);
   TriangleMesh empty;
   EXPECT_EQ(mesh_area_A2(empty), 0.0);
+}
+
+}  // namespace
+}  // namespace ocular
+
+namespace ocular {
+namespace {
+
+// The radius set of a representation reaches every primitive: ProtOr radii (FreeSASA's)
+// instead of the element table, a radius file relative to the scene's folder, and one
+// error naming an unreadable file.
+TEST(Representation, RadiiSetsReachThePrimitives) {
+  Scene s = crambin(ReprType::Spacefill);
+  const Structure& m = *s.structures[0].data;
+  s.representations[0].radii = "protor";
+  const SceneGeometry g = build_geometry(s);
+  const AtomRadii protor = assign_protor_radii(m);
+  ASSERT_EQ(g.spheres.size(), m.atom_count());
+  size_t differ = 0;
+  for (size_t i = 0; i < m.atom_count(); ++i) {
+    EXPECT_EQ(g.spheres[i].radius, protor.radius_A[i]);
+    differ += protor.radius_A[i] != double(m.vdw_radius_A[i]);
+  }
+  EXPECT_GT(differ, m.atom_count() / 2);  // ProtOr is not the element table
+
+  const std::string dir = test::make_temp_dir("representation_radii");
+  {
+    std::ofstream f(dir + "/radii.txt");
+    f << "* CA 3.0\n* N 1.0\n* C 1.0\n* O 1.0\n* CB 1.0\n";
+  }
+  s.base_dir = dir;
+  s.representations[0].radii = "radii.txt";
+  s.representations[0].selection = "name CA";
+  const SceneGeometry h = build_geometry(s);
+  ASSERT_FALSE(h.spheres.empty());
+  for (const SpherePrim& p : h.spheres) EXPECT_EQ(p.radius, 3.0);
+
+  s.representations[0].radii = "no-such-radii.txt";
+  try {
+    build_geometry(s);
+    ADD_FAILURE() << "a missing radius file must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-radii.txt"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

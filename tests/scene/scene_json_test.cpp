@@ -666,3 +666,27 @@ TEST(SceneJsonGaussian, KeysDefaultsAndRanges) {
 
 }  // namespace
 }  // namespace ocular
+
+namespace ocular {
+namespace {
+
+// The radius set of a representation: parsed, written back only when not the default, and
+// one probe-radius rule (0..100 A) with one message.
+TEST(SceneJson, RadiiKeyAndProbeRange) {
+  const Scene s = parse(with(R"(, "representations": [{"type": "sas", "radii": "protor"}, {"type": "ses"}])"));
+  ASSERT_EQ(s.representations.size(), 2u);
+  EXPECT_EQ(s.representations[0].radii, "protor");
+  EXPECT_EQ(s.representations[1].radii, "element");
+  const std::string text = scene_to_json(s);
+  EXPECT_NE(text.find("\"radii\": \"protor\""), std::string::npos) << text;
+  EXPECT_EQ(text.find("\"radii\": \"element\""), std::string::npos) << text;
+  EXPECT_EQ(parse(text).representations[0].radii, "protor");
+  EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "ses", "probe_radius_A": 100.5}])")),
+            "scene.json: $.representations[0].probe_radius_A: must be between 0 and 100 A, got 100.5");
+  EXPECT_EQ(parse(with(R"(, "representations": [{"type": "ses", "probe_radius_A": 100}])")).representations[0].probe_radius_A,
+            100.0);
+  EXPECT_NE(error_of(with(R"(, "representations": [{"type": "sas", "radii": ""}])")).find("radii"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ocular

@@ -13,6 +13,10 @@
 #include "common/chem/structure_io.h"
 #include "tests/support/test_paths.h"
 #include "validate/areas/pymol_peer.h"
+#include "validate/areas/surface_measure.h"
+#include "common/base/error.h"
+#include "common/chem/protor_radii.h"
+#include "cpu_ref/exact/sphere_union_area.h"
 
 namespace ocular::validate {
 namespace {
@@ -105,6 +109,54 @@ TEST(SurfaceAreas, SesExactLevelSetAndPeer) {
     EXPECT_EQ(a[0]["peer"]["name"], "pymol");
     EXPECT_LT(std::abs(a[0]["peer"]["rel_diff"].get<double>()), 0.1);
   }
+}
+
+}  // namespace
+}  // namespace ocular::validate
+
+namespace ocular::validate {
+namespace {
+
+// The one measuring routine (what `ocular area` and the report's "areas" both print):
+// the representation's atoms and radii, the exact area equal to the union-of-spheres area
+// of exactly those spheres, per-atom areas summing to it, and the SES with its volume.
+TEST(SurfaceMeasure, RepresentationAtomsRadiiAndExactAreas) {
+  Scene s = scene_for_structure(test::scenes_dir() + "/structures/1crn.pdb", ReprType::Sas);
+  s.representations[0].radii = "protor";
+  s.representations[0].selection = "not hetero and not hydrogen";
+  s.representations[0].probe_radius_A = 1.4;
+  load_scene_structures(s);
+  const Structure& m = *s.structures[0].data;
+  MeasureOptions mo;
+  mo.per_atom = true;
+  const SurfaceMeasure sas = measure_surface(s, 0, mo);
+  EXPECT_EQ(sas.surface, SurfaceKind::Sas);
+  ASSERT_EQ(sas.atoms.size(), 327u);  // crambin without hydrogens
+  const AtomRadii protor = assign_protor_radii(m);
+  std::vector<Vec3d> c;
+  std::vector<double> r;
+  for (size_t k = 0; k < sas.atoms.size(); ++k) {
+    EXPECT_EQ(sas.radii_A[k], protor.radius_A[sas.atoms[k]]);
+    c.push_back(m.position[sas.atoms[k]]);
+    r.push_back(protor.radius_A[sas.atoms[k]] + 1.4);
+  }
+  EXPECT_EQ(sas.exact_A2, sphere_union_area(c, r).total_A2);  // the same spheres, the same bits
+  double sum = 0;
+  for (double a : sas.per_atom_A2) sum += a;
+  EXPECT_NEAR(sum, sas.exact_A2, 1e-9 * sas.exact_A2);
+  EXPECT_EQ(sas.peer_note, "not asked for");
+
+  s.representations[0].type = ReprType::Ses;
+  const SurfaceMeasure ses = measure_surface(s, 0, mo);
+  EXPECT_EQ(ses.surface, SurfaceKind::Ses);
+  EXPECT_GT(ses.ses.volume_A3, 0);
+  EXPECT_LT(ses.exact_A2, sas.exact_A2);  // the SES lies inside the SAS
+  sum = 0;
+  for (double a : ses.per_atom_A2) sum += a;
+  EXPECT_NEAR(sum, ses.exact_A2, 1e-9 * ses.exact_A2);
+
+  s.representations[0].type = ReprType::Sticks;
+  EXPECT_THROW(measure_surface(s, 0, mo), InputError);
 }
 
 }  // namespace
