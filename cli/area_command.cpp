@@ -156,7 +156,7 @@ int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
     nlohmann::json j = {{"structure", args.path},  {"model", args.model},
                         {"surface", "gaussian"},   {"probe_A", nullptr},
                         {"radii", radii_set},      {"selection", args.selection},
-                        {"method", "mesh"},        {"atoms", surf.atoms.size()},
+                        {"method", "mesh"},        {"atoms", m.atoms.size()},
                         {"fallback_radii", m.fallback_radii}, {"radius_scale", scale},
                         {"isovalue", surf.isovalue}, {"spacing_A", surf.grid_spacing_A},
                         {"cutoff_sigmas", surf.cutoff_sigmas},
@@ -172,7 +172,7 @@ int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
               surf.isovalue, scale, surf.cutoff_sigmas, gaussian_truncation_error(surf.cutoff_sigmas));
   std::printf("radii: %s; %zu atoms with element fallback radii\n", describe_radii(radii_set).c_str(),
               m.fallback_radii);
-  std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), surf.atoms.size(), m.structure_atoms);
+  std::printf("selection: %s (%zu of %zu atoms)\n", args.selection.c_str(), m.atoms.size(), m.structure_atoms);
   std::printf("grid spacing: %g A\n", surf.grid_spacing_A);
   for (const validate::MeshMeasure& r : m.meshes)
     std::printf("mesh %-3s: area %.4f A^2, %zu triangles, density %.4f s, mesh %.4f s%s\n", r.mesher.c_str(),

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "common/base/error.h"
 #include "common/scene/representation.h"
@@ -117,7 +118,8 @@ Json geometry_metrics(const ImageMetrics& m) {
 // rt against that image is the rasterizer's error alone (same triangles), and that image
 // against the exact level set is the mesh's (discretization) error alone.
 Json mesh_decomposition(const SceneGeometry& geometry, const Camera& camera, const Camera& rt_camera,
-                        const Scene& scene, const Frame& ref_exact, rt::Backend& rt) {
+                        const Scene& scene, const Frame& ref_exact, ref::Backend& ref_backend,
+                        rt::Backend& rt) {
   const auto t0 = Clock::now();
   SceneGeometry mg;
   mg.spheres = geometry.spheres;
@@ -134,7 +136,7 @@ Json mesh_decomposition(const SceneGeometry& geometry, const Camera& camera, con
   o.spp = 1;
   o.min_spp = 1;
   o.ao_rays_per_sample = 1;
-  const Frame ref_mesh = ref::Backend().render(mg, camera, flat, o, nullptr, with_meshes);
+  const Frame ref_mesh = ref_backend.render(mg, camera, flat, o, nullptr, with_meshes);
   const Frame rt_flat = rt.render(geometry, rt_camera, flat, scene.render);
   return {{"triangles", triangles},
           {"rt_vs_ref_mesh", geometry_metrics(compare_frames(ref_mesh, rt_flat))},
@@ -203,16 +205,18 @@ SceneValidation validate_scene(Scene scene, const std::string& name, const std::
   Json ref_stats;
   std::optional<CachedReference> cached;
   if (!cache_key.empty()) cached = load_cached_reference(opt.reference_cache_dir, cache_key);
+  std::unique_ptr<ref::Backend> ref_backend;  // the Embree device, made only when the reference renders
   if (cached && cached->frame.width == scene.image.width && cached->frame.height == scene.image.height) {
     ref = std::move(cached->frame);
     ref_stats = std::move(cached->stats);
     ref_stats["cached"] = true;
   } else {
     const auto t_ref = Clock::now();
+    if (!ref_backend) ref_backend = std::make_unique<ref::Backend>();
     ref::Stats rs;
     ref::RenderOptions ref_options;
     ref_options.interrupter = opt.interrupter;
-    ref = ref::Backend().render(geometry, camera, ref_scene, ro, &rs, ref_options);
+    ref = ref_backend->render(geometry, camera, ref_scene, ro, &rs, ref_options);
     ref_stats = {{"time_s", seconds_since(t_ref)},
                  {"bvh_build_s", rs.bvh_build_s},
                  {"render_s", rs.render_seconds},
@@ -293,8 +297,10 @@ SceneValidation validate_scene(Scene scene, const std::string& name, const std::
     if (!d.ao_diff.empty()) hm.ao_error = histogram(d.ao_diff, -0.5, 0.5, 50);
     out.html.methods.push_back(std::move(hm));
   }
-  if (!geometry.gaussian_surfaces.empty())
-    j["mesh_decomposition"] = mesh_decomposition(geometry, camera, rt_camera, scene, ref, rt);
+  if (!geometry.gaussian_surfaces.empty()) {
+    if (!ref_backend) ref_backend = std::make_unique<ref::Backend>();
+    j["mesh_decomposition"] = mesh_decomposition(geometry, camera, rt_camera, scene, ref, *ref_backend, rt);
+  }
   j["pass"] = out.pass;
   return out;
 }

@@ -40,7 +40,7 @@ void add_sticks(const Structure& s, const std::vector<Bond>& bonds, const std::v
 
 }  // namespace
 
-std::vector<double> representation_radii_A(const Representation& rep, const Structure& s, const std::string& base_dir,
+std::vector<double> representation_radii_A(const Representation& rep, const Structure& s,
                                            std::vector<uint8_t>* fallback) {
   if (rep.radii == "element") {
     if (fallback) *fallback = std::vector<uint8_t>(s.atom_count(), 0);
@@ -52,8 +52,7 @@ std::vector<double> representation_radii_A(const Representation& rep, const Stru
   } else if (rep.radii == "bondi") {
     a = assign_element_radii(s);
   } else {
-    const bool absolute = !rep.radii.empty() && rep.radii[0] == '/';
-    a = assign_table_radii(s, load_radii_table(absolute || base_dir.empty() ? rep.radii : base_dir + "/" + rep.radii));
+    a = assign_table_radii(s, load_radii_table(rep.radii));
   }
   if (fallback) *fallback = std::move(a.from_fallback);
   return std::move(a.radius_A);
@@ -101,7 +100,7 @@ SceneGeometry build_geometry(const Scene& scene, GeometryStats* stats) {
       continue;
     }
     const std::vector<Rgb> colors = atom_colors(s, mask, rep.color);
-    const std::vector<double> vdw = representation_radii_A(rep, s, scene.base_dir);
+    const std::vector<double> vdw = representation_radii_A(rep, s);
     const int32_t id0 = offsets[size_t(rep.structure)];
 
     switch (rep.type) {

@@ -25,10 +25,10 @@ void load_scene_structures(Scene& scene);
 SceneGeometry build_geometry(const Scene& scene, GeometryStats* stats = nullptr);
 
 // The van der Waals radius (A) of every atom of `s` under the representation's radius set
-// (Representation::radii; a radius file is read relative to `base_dir` unless absolute),
-// before radius_scale. `fallback` (optional) gets 1 where the element radius stood in.
-// InputError for an unknown set or an unreadable radius file.
-std::vector<double> representation_radii_A(const Representation& rep, const Structure& s, const std::string& base_dir,
+// (Representation::radii; a radius file path as it stands), before radius_scale.
+// `fallback` (optional) gets 1 where the element radius stood in. InputError for an
+// unreadable or malformed radius file.
+std::vector<double> representation_radii_A(const Representation& rep, const Structure& s,
                                            std::vector<uint8_t>* fallback = nullptr);
 
 // Global atom id offset of each structure (size structures + 1).

@@ -52,7 +52,7 @@ struct Representation {
   // The van der Waals radius of each atom: "element" (the structure's element radii,
   // common/chem/element_data.h), "protor" (ProtOr, FreeSASA's default), "bondi" (element
   // radii to the table's 0.01 A) or a radius file (common/chem/protor_radii.h formats;
-  // relative to the scene's folder).
+  // the scene reader resolves it against the scene's folder, like structure paths).
   std::string radii = "element";
   double radius_scale = 1.0;       // spacefill/SAS sphere = scale * vdW (+ probe)
   double probe_radius_A = 1.4;     // SAS, SES

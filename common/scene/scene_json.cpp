@@ -43,6 +43,12 @@ std::string absolute_dir(const std::string& dir) {
   return s;
 }
 
+// A file a scene names, relative to the scene's folder unless absolute.
+std::string resolve_path(const std::string& path, const std::string& base_dir) {
+  const fs::path p(path);
+  return (p.is_absolute() ? p : fs::path(base_dir) / p).lexically_normal().string();
+}
+
 StructureSource parse_structure(const Node& n, const std::string& base_dir) {
   StructureSource src;
   std::string path;
@@ -55,8 +61,7 @@ StructureSource parse_structure(const Node& n, const std::string& base_dir) {
     path = get_nonempty_string(required(n, "path"));
     if (auto c = opt(n, "model")) src.model = int(get_integer(*c, 1, std::numeric_limits<int>::max()));
   }
-  fs::path p(path);
-  src.path = (p.is_absolute() ? p : fs::path(base_dir) / p).lexically_normal().string();
+  src.path = resolve_path(path, base_dir);
   return src;
 }
 
@@ -94,7 +99,7 @@ ColorSpec parse_color(const Node& n) {
   return c;
 }
 
-Representation parse_representation(const Node& n, size_t structure_count) {
+Representation parse_representation(const Node& n, size_t structure_count, const std::string& base_dir) {
   check_keys(n, {"type", "structure", "selection", "color", "radii", "radius_scale", "probe_radius_A",
                  "stick_radius_A", "ball_scale", "isovalue", "grid_spacing_A", "cutoff_sigmas"});
   Representation r;
@@ -110,7 +115,10 @@ Representation parse_representation(const Node& n, size_t structure_count) {
   }
   if (auto c = opt(n, "selection")) r.selection = get_nonempty_string(*c);
   if (auto c = opt(n, "color")) r.color = parse_color(*c);
-  if (auto c = opt(n, "radii")) r.radii = get_nonempty_string(*c);  // a radius file is resolved when loaded
+  if (auto c = opt(n, "radii")) {
+    r.radii = get_nonempty_string(*c);
+    if (r.radii != "element" && r.radii != "protor" && r.radii != "bondi") r.radii = resolve_path(r.radii, base_dir);
+  }
   if (auto c = opt(n, "radius_scale")) r.radius_scale = get_positive(*c);
   if (auto c = opt(n, "probe_radius_A")) {
     r.probe_radius_A = get_number(*c);
@@ -312,7 +320,7 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
     if (reps->j.empty())
       reps->fail("at least one representation is required (leave the key out for the default)");
     for (size_t i = 0; i < reps->j.size(); ++i)
-      s.representations.push_back(parse_representation(element(*reps, i), s.structures.size()));
+      s.representations.push_back(parse_representation(element(*reps, i), s.structures.size(), s.base_dir));
   } else {
     for (size_t i = 0; i < s.structures.size(); ++i) {
       Representation r;

@@ -254,8 +254,7 @@ namespace ocular {
 namespace {
 
 // The radius set of a representation reaches every primitive: ProtOr radii (FreeSASA's)
-// instead of the element table, a radius file relative to the scene's folder, and one
-// error naming an unreadable file.
+// instead of the element table, a radius file, and one error naming an unreadable file.
 TEST(Representation, RadiiSetsReachThePrimitives) {
   Scene s = crambin(ReprType::Spacefill);
   const Structure& m = *s.structures[0].data;
@@ -275,8 +274,7 @@ TEST(Representation, RadiiSetsReachThePrimitives) {
     std::ofstream f(dir + "/radii.txt");
     f << "* CA 3.0\n* N 1.0\n* C 1.0\n* O 1.0\n* CB 1.0\n";
   }
-  s.base_dir = dir;
-  s.representations[0].radii = "radii.txt";
+  s.representations[0].radii = dir + "/radii.txt";
   s.representations[0].selection = "name CA";
   const SceneGeometry h = build_geometry(s);
   ASSERT_FALSE(h.spheres.empty());

@@ -686,6 +686,9 @@ TEST(SceneJson, RadiiKeyAndProbeRange) {
   EXPECT_EQ(parse(with(R"(, "representations": [{"type": "ses", "probe_radius_A": 100}])")).representations[0].probe_radius_A,
             100.0);
   EXPECT_NE(error_of(with(R"(, "representations": [{"type": "sas", "radii": ""}])")).find("radii"), std::string::npos);
+  // A radius file is found like a structure: relative to the scene's folder.
+  const Scene f = parse(with(R"(, "representations": [{"type": "sas", "radii": "r/protor.config"}])"));
+  EXPECT_EQ(f.representations[0].radii, parse(R"({"structures": ["r/protor.config"]})").structures[0].path);
 }
 
 }  // namespace

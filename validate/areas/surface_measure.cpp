@@ -6,7 +6,6 @@
 #include "common/base/timer.h"
 #include "common/chem/element_data.h"
 #include "common/chem/selection.h"
-#include "common/scene/color_scheme.h"
 #include "common/scene/representation.h"
 #include "cpu_ref/exact/sphere_union_area.h"
 #include "cpu_ref/grids/ses_level_set.h"
@@ -93,16 +92,19 @@ void measure_ses(const Structure& s, const MeasureOptions& opt, SurfaceMeasure* 
 }
 
 // gaussian: the meshes asked for, side by side on the surface's grid.
-void measure_gaussian(const Structure& s, const Representation& rep, const std::vector<uint8_t>& mask,
-                      const MeasureOptions& opt, SurfaceMeasure* m) {
+// The surface is the representation's own (build_geometry); without atoms or with an
+// isovalue <= 0 it has none, and only its parameters are kept.
+void measure_gaussian(const Scene& scene, const Representation& rep, const MeasureOptions& opt, SurfaceMeasure* m) {
+  Scene one = scene;
+  one.representations = {rep};
+  SceneGeometry g = build_geometry(one);
   GaussianSurfacePrim& surf = m->gaussian;
-  surf.isovalue = rep.isovalue;
-  surf.grid_spacing_A = rep.grid_spacing_A;
-  surf.cutoff_sigmas = rep.cutoff_sigmas;
-  const std::vector<Rgb> colors = atom_colors(s, mask, rep.color);
-  for (size_t k = 0; k < m->atoms.size(); ++k) {
-    const uint32_t i = m->atoms[k];
-    surf.atoms.push_back({s.position[i], m->radii_A[k], colors[i], int32_t(i)});
+  if (!g.gaussian_surfaces.empty()) {
+    surf = std::move(g.gaussian_surfaces[0]);
+  } else {
+    surf.isovalue = rep.isovalue;
+    surf.grid_spacing_A = rep.grid_spacing_A;
+    surf.cutoff_sigmas = rep.cutoff_sigmas;
   }
   const bool empty_iso = !(surf.isovalue > 0);
   if (empty_iso) m->notes.push_back("isovalue <= 0: the surface is empty (D > 0 everywhere)");
@@ -182,7 +184,7 @@ SurfaceMeasure measure_surface(const Scene& scene, size_t representation, const 
   m.probe_A = *kind == SurfaceKind::Sas || *kind == SurfaceKind::Ses ? rep.probe_radius_A : 0.0;
   const std::vector<uint8_t> mask = evaluate_selection(s, rep.selection);
   std::vector<uint8_t> fallback;
-  const std::vector<double> vdw = representation_radii_A(rep, s, scene.base_dir, &fallback);
+  const std::vector<double> vdw = representation_radii_A(rep, s, &fallback);
   for (size_t i = 0; i < s.atom_count(); ++i) {
     if (!mask[i]) continue;
     m.atoms.push_back(uint32_t(i));
@@ -193,7 +195,7 @@ SurfaceMeasure measure_surface(const Scene& scene, size_t representation, const 
     case SurfaceKind::Vdw:
     case SurfaceKind::Sas: measure_sphere_union(s, opt, &m); break;
     case SurfaceKind::Ses: measure_ses(s, opt, &m); break;
-    case SurfaceKind::Gaussian: measure_gaussian(s, rep, mask, opt, &m); break;
+    case SurfaceKind::Gaussian: measure_gaussian(scene, rep, opt, &m); break;
   }
   return m;
 }

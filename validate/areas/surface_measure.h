@@ -71,7 +71,7 @@ struct SurfaceMeasure {
   std::optional<double> level_set_extrapolated_A2;
 
   // gaussian.
-  GaussianSurfacePrim gaussian;                // the surface measured (its atoms in selection order)
+  GaussianSurfacePrim gaussian;                // the representation's surface (no atoms when it has none)
   std::vector<MeshMeasure> meshes;
   std::vector<std::string> notes;
 
