@@ -20,6 +20,8 @@
 // (total and per atom) and enclosed volume from the Contour-Buildup patches.
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
+#include <stdexcept>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,6 +32,7 @@
 #include "common/base/error.h"
 #include "common/base/mesh_io.h"
 #include "common/chem/protor_radii.h"
+#include "common/chem/selection.h"
 #include "common/scene/representation.h"
 #include "common/scene/value_checks.h"
 #include "cpu_ref/grids/vdb_density.h"
@@ -60,6 +63,18 @@ struct AreaArgs {
   bool radii_given = false;
 };
 
+// Every number printed is finite, or nothing is printed and the run fails.
+void require_finite(const validate::SurfaceMeasure& m, std::initializer_list<double> more, const std::string& path) {
+  auto bad = [&](double v) {
+    if (!std::isfinite(v))
+      throw std::runtime_error(path + ": a computed area or volume is " + std::to_string(v) +
+                               " (not finite); nothing is printed");
+  };
+  bad(m.exact_A2);
+  for (double v : more) bad(v);
+  for (double v : m.per_atom_A2) bad(v);
+}
+
 std::string describe_radii(const std::string& radii) {
   if (radii == "protor") return "protor (ProtOr, Tsai et al. 1999; FreeSASA's default)";
   if (radii == "bondi") return "bondi (element van der Waals radii, Bondi 1964)";
@@ -70,6 +85,18 @@ std::string describe_radii(const std::string& radii) {
 // and the surface's parameters, as the renderer would draw it (gray: colors only reach
 // an exported mesh).
 Scene area_scene(const AreaArgs& args, ReprType type, const std::string& radii, double probe_A) {
+  try {
+    check_selection_syntax(args.selection);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--selection: ") + e.what());
+  }
+  auto in_range = [](const std::optional<double>& v, const char* flag, double hi) {
+    if (v && !(*v > 0 && *v <= hi))
+      throw InputError(std::string(flag) + " must be in (0, " + std::to_string(int(hi)) + "], got " + std::to_string(*v));
+  };
+  in_range(args.spacing_A, "--spacing", 10);
+  in_range(args.radius_scale, "--radius-scale", 10);
+  if (args.isovalue && !(*args.isovalue <= 100)) throw InputError("--isovalue must be at most 100");
   Scene scene;
   StructureSource src;
   src.path = args.path;
@@ -142,6 +169,7 @@ int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
     write_density_vdb(*compute_density_vdb(surf).grid, args.export_vdb);
   }
   const double total = m.meshes.empty() ? 0.0 : m.meshes[0].area_A2;
+  for (const auto& mesh : m.meshes) require_finite(m, {mesh.area_A2}, args.path);
   if (args.json) {
     nlohmann::json meshes = nlohmann::json::array();
     for (const validate::MeshMeasure& r : m.meshes)
@@ -199,6 +227,7 @@ int run_ses_area(const AreaArgs& args) {
   mo.per_atom = args.per_atom;
   const validate::SurfaceMeasure m = validate::measure_surface(scene, 0, mo);
   const SesArea& area = m.ses;
+  require_finite(m, {area.volume_A3, area.convex_A2, area.saddle_A2, area.concave_A2}, args.path);
   if (m.fallback_radii > 0)
     std::fprintf(stderr, "ocular: warning: %zu of %zu selected atoms have fallback radii\n", m.fallback_radii,
                  m.atoms.size());
@@ -267,6 +296,7 @@ int run_area(const AreaArgs& args) {
   validate::MeasureOptions mo;
   mo.per_atom = args.per_atom;
   const validate::SurfaceMeasure m = validate::measure_surface(scene, 0, mo);
+  require_finite(m, {}, args.path);
 
   const char* fallback_what = args.radii == "bondi" ? "have no published van der Waals radius (2.0 A used)"
                               : args.radii == "protor"

@@ -34,15 +34,31 @@ int run_compare(const CompareArgs& args) {
   if (a.width != b.width || a.height != b.height)
     throw InputError("compare: " + args.a + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) +
                      " but " + args.b + " is " + std::to_string(b.width) + "x" + std::to_string(b.height));
+  if (args.band_px < 0 || args.band_px > 64) throw InputError("--band " + std::to_string(args.band_px) + ": must be in 0..64 pixels");
+  if (!(args.alpha > 0 && args.alpha < 1)) throw InputError("--alpha: must be in (0, 1)");
+  // A metric needs its plane in both images; one that is missing is said, not left as a silent null.
+  const struct {
+    const char* plane;
+    bool in_a, in_b;
+    const char* metrics;
+  } planes[] = {{"Z", !a.z.empty(), !b.z.empty(), "depth"},
+                {"N", !a.normal.empty(), !b.normal.empty(), "normal"},
+                {"AO", !a.ao.empty(), !b.ao.empty(), "AO"},
+                {"albedo", !a.albedo.empty(), !b.albedo.empty(), "albedo"},
+                {"atom_id", !a.atom_id.empty(), !b.atom_id.empty(), "atom-id"}};
+  for (const auto& p : planes)
+    if (!p.in_a || !p.in_b)
+      std::fprintf(stderr, "ocular: note: %s has no %s plane: the %s metrics are null\n",
+                   (!p.in_a ? args.a : args.b).c_str(), p.plane, p.metrics);
   validate::CompareOptions opt;
   opt.silhouette_band_px = args.band_px;
   opt.z_alpha = args.alpha;
   validate::ImageMetrics m = validate::compare_frames(a, b, opt);
   validate::FlipResult flip = validate::compute_flip(a, b);
   nlohmann::json metrics = validate::metrics_to_json(m, flip.mean);
+  if (!args.report_dir.empty() && !std::filesystem::is_directory(args.report_dir))
+    throw InputError("--report " + args.report_dir + ": no such folder");
   if (!args.report_dir.empty()) {
-    if (!std::filesystem::is_directory(args.report_dir))
-      throw InputError("--report " + args.report_dir + ": no such folder");
     nlohmann::json report = {{"reference", args.a}, {"test", args.b},
                              {"options", {{"silhouette_band_px", args.band_px}, {"z_alpha", args.alpha}}},
                              {"metrics", metrics}};

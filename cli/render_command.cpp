@@ -10,6 +10,8 @@
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
+#include "common/base/text.h"
+#include "common/render/frame_memory.h"
 #include "common/scene/default_scene.h"
 #include "common/base/error.h"
 #include "common/render/image_io.h"
@@ -34,7 +36,7 @@ struct RenderArgs {
   std::optional<double> target_error;
   std::optional<double> time_budget_s;
   std::string size;
-  std::optional<uint64_t> seed;
+  std::optional<std::string> seed;
   int threads = 0;
   std::string repr;
   std::string ao;
@@ -51,14 +53,12 @@ std::string replace_extension(const std::string& path, const std::string& ext) {
 }
 
 void parse_size(const std::string& text, int* w, int* h) {
-  int a = 0, b = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X'))
-    throw InputError("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1024x768");
-  if (a < 1 || b < 1 || a > 16384 || b > 16384)
-    throw InputError("--size '" + text + "': width and height must be between 1 and 16384");
-  *w = a;
-  *h = b;
+  const std::string shown = "--size '" + shorten(text, 40) + "'";
+  const size_t x = text.find_first_of("xX");
+  if (x == std::string::npos) throw InputError(shown + ": expected WIDTHxHEIGHT, e.g. 1024x768");
+  const std::string what = shown + ": width and height must be whole numbers between 1 and 16384";
+  *w = int(parse_count(text.substr(0, x), what, 1, 16384));
+  *h = int(parse_count(text.substr(x + 1), what, 1, 16384));
 }
 
 Scene make_scene(const RenderArgs& args) {
@@ -104,7 +104,10 @@ Scene make_scene(const RenderArgs& args) {
     if (*args.ao_rays < 1 || *args.ao_rays > 4096) throw InputError("--ao-rays must be between 1 and 4096");
     scene.render.ao_rays_per_sample = *args.ao_rays;
   }
-  if (args.seed) scene.render.seed = *args.seed;
+  if (args.seed)
+    scene.render.seed = parse_count(*args.seed, "--seed '" + shorten(*args.seed, 40) + "': expected a whole number in 0.." +
+                                                   std::to_string(kMaxSeed) + " (as in a scene's render.seed)",
+                                    0, kMaxSeed);
   if (!args.size.empty()) parse_size(args.size, &scene.image.width, &scene.image.height);
   if (!args.ao.empty() && !parse_ao_method(args.ao, &scene.ao.method))
     throw InputError("--ao '" + args.ao + "': expected ray, object, screen, darkening or none");
@@ -145,6 +148,12 @@ void print_rt_stats(const rt::Stats& st) {
 }
 #endif
 
+bool any_coverage(const Frame& f) {
+  for (size_t p = 0; p < f.pixel_count(); ++p)
+    if (f.rgba[4 * p + 3] > 0) return true;
+  return false;
+}
+
 int run_render(const RenderArgs& args) {
   const bool rt = args.backend == "rt";
   if (args.backend != "ref" && !rt)
@@ -156,8 +165,12 @@ int run_render(const RenderArgs& args) {
   const bool png_only = ends_with(args.output, ".png");
   if (!png_only && !ends_with(args.output, ".exr"))
     throw InputError("-o '" + args.output + "': the output must end in .exr (EXR + PNG preview) or .png");
-
+  const std::string png = png_only ? args.output : replace_extension(args.output, ".png");
   Scene scene = make_scene(args);
+  const std::string source = args.input.empty() ? "embedded:1crn.pdb" : args.input;
+  check_frame_memory(scene.image.width, scene.image.height, source);
+  // Created now, so that an output that cannot be written fails before the render.
+  FrameOutput output(png_only ? "" : args.output, png);
   if (!rt && !args.ao.empty() && scene.ao.method != AoMethod::Ray && scene.ao.method != AoMethod::None)
     throw InputError("--ao " + args.ao + " is a real-time approximation: use it with --backend rt (ref renders "
                                          "ray AO)");
@@ -168,7 +181,7 @@ int run_render(const RenderArgs& args) {
   SceneGeometry geometry = build_geometry(scene, &gstats);
   if (!args.quiet)
     for (const std::string& w : gstats.warnings) std::fprintf(stderr, "ocular: warning: %s\n", w.c_str());
-  if (geometry.empty()) throw InputError("nothing to render: no representation selects any atom");
+  if (geometry.empty()) throw InputError(source + ": nothing to render: no representation selects any atom");
   Camera camera = make_camera(scene, geometry);
 
   Frame frame;
@@ -211,12 +224,12 @@ int run_render(const RenderArgs& args) {
     summary = buf;
   }
   // Metadata for tools that read the EXR: the scene that made it.
-  frame.metadata["ocular:scene"] = args.input.empty() ? "embedded:1crn.pdb" : args.input;
-
-  std::string png = png_only ? args.output : replace_extension(args.output, ".png");
-  if (!png_only) write_exr(frame, args.output);
-  write_png(frame, png);
+  frame.metadata["ocular:scene"] = source;
+  output.write(frame);
   if (!args.quiet) {
+    if (!any_coverage(frame))
+      std::fprintf(stderr, "ocular: warning: %s: the image is empty (background only): nothing is in view, or the "
+                           "surfaces are empty (isovalue, radii)\n", source.c_str());
     // An AOV a backend cannot really produce is said so here and in the file's metadata.
     auto note = frame.metadata.find("ocular:ao_stderr");
     if (note != frame.metadata.end() && !frame.ao_stderr.empty())

@@ -1,4 +1,5 @@
 #include "cpu_ref/ref_backend.h"
+#include "common/render/frame_memory.h"
 
 #include "cpu_ref/render/embree_scene.h"
 #include "cpu_ref/render/reference_renderer.h"
@@ -14,6 +15,7 @@ Backend::~Backend() = default;
 
 Frame Backend::render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings,
                       const RenderSpec& spec, Stats* stats, const RenderOptions& options) {
+  check_frame_memory(camera.width(), camera.height(), "ref");
   const EmbreeScene scene(impl_->device, geometry, options.meshes);
   ReferenceStats rs;
   Frame frame = render_reference(scene, camera, settings, spec, &rs, options.interrupter);

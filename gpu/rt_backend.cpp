@@ -1,4 +1,5 @@
 #include "gpu/rt_backend.h"
+#include "common/render/frame_memory.h"
 #include "common/base/math.h"
 
 #include <algorithm>
@@ -70,6 +71,7 @@ AoMethod realtime_ao_method(AoMethod m) { return m == AoMethod::Ray ? AoMethod::
 
 Frame Backend::render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, const RenderSpec&,
                       Stats* stats) {
+  check_frame_memory(camera.width(), camera.height(), "rt");
   const AoMethod method = settings.ao.method;
   if (method == AoMethod::Ray)
     throw InputError("the real-time backend has no ray-traced AO: use --ao object|screen|darkening|none");

@@ -1,4 +1,5 @@
 #include "validate/scene_validation.h"
+#include "common/render/frame_memory.h"
 #include "common/base/math.h"
 #include "common/base/timer.h"
 
@@ -171,6 +172,12 @@ SceneValidation validate_scene(Scene scene, const std::string& name, const std::
   if (!(opt.image_scale > 0 && opt.image_scale <= 16)) throw InputError("validate: image scale must be in (0, 16]");
   scene.image.width = scaled(scene.image.width, opt.image_scale);
   scene.image.height = scaled(scene.image.height, opt.image_scale);
+  if (scene.image.width > 16384 || scene.image.height > 16384)
+    throw InputError(source + ": the image scaled by " + std::to_string(opt.image_scale) + " is " +
+                     std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) +
+                     ", above the 16384 limit of a side");
+  // Two backends' frames, their difference images and the report's thumbnails.
+  check_frame_memory(2 * scene.image.width, scene.image.height, source + " (scaled by " + std::to_string(opt.image_scale) + ")");
   if (opt.seed) scene.render.seed = *opt.seed;
   std::vector<AoMethod> methods;
   for (AoMethod m : spec.ao_methods)

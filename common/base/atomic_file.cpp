@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "common/base/error.h"
+#include "common/base/interrupt_cleanup.h"
 
 namespace ocular {
 
@@ -39,10 +40,33 @@ void sync_file(const std::string& path, bool directory) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(const std::string& path) : path_(path), temp_(temp_name(path)) {}
+void fail_output(const std::string& path, const std::string& doing, int err) {
+  const std::string msg = path + ": " + doing + ": " + std::strerror(err);
+  switch (err) {
+    case EACCES: case EPERM: case EROFS: case ENOENT: case ENOTDIR: case EISDIR: case ENAMETOOLONG: case ELOOP:
+      throw InputError(msg);
+    default:
+      throw DeviceError(msg);
+  }
+}
+
+AtomicFile::AtomicFile(const std::string& path) : path_(path), temp_(temp_name(path)) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not an output file name");
+  token_ = register_temporary(temp_);
+  const int fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    const int err = errno;
+    unregister_temporary(token_);
+    fs::path folder = fs::path(path).parent_path();
+    fail_output(path, "cannot create a file in " + (folder.empty() ? std::string(".") : folder.string()), err);
+  }
+  ::close(fd);
+}
 
 AtomicFile::~AtomicFile() {
   if (!committed_) std::remove(temp_.c_str());
+  unregister_temporary(token_);
 }
 
 void AtomicFile::commit() {
@@ -57,10 +81,11 @@ void AtomicFile::commit() {
 void write_text_file_atomically(const std::string& path, const std::string& text) {
   AtomicFile file(path);
   FILE* f = std::fopen(file.temp_path().c_str(), "wb");
-  if (!f) throw InputError(path + ": cannot write " + file.temp_path() + ": " + std::strerror(errno));
+  if (!f) fail_output(path, "cannot write " + file.temp_path(), errno);
   bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const int err = errno;
   ok = (std::fclose(f) == 0) && ok;
-  if (!ok) throw DeviceError(path + ": writing " + file.temp_path() + " failed");
+  if (!ok) fail_output(path, "writing " + file.temp_path() + " failed", err ? err : EIO);
   file.commit();
 }
 

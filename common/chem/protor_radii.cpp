@@ -9,6 +9,8 @@
 
 #include "common/chem/element_data.h"
 #include "common/base/error.h"
+#include "common/base/input_file.h"
+#include "common/base/text.h"
 #include "common/chem/selection.h"
 
 namespace ocular {
@@ -171,13 +173,15 @@ RadiiTable parse_radii_table(const std::string& text, const std::string& name_fo
                        "expected 'RESNAME ATOMNAME RADIUS' (3 fields), got " + std::to_string(f.size()));
     char* end = nullptr;
     double r = std::strtod(f[2].c_str(), &end);
-    if (end == f[2].c_str() || *end != '\0' || !std::isfinite(r) || !(r > 0))
-      throw InputError(name_for_messages, line_no, "radius '" + f[2] + "' is not a finite number > 0 (Angstrom)");
+    if (end == f[2].c_str() || *end != '\0' || !std::isfinite(r) || !(r > 0) || r > kMaxTableRadiusA)
+      throw InputError(name_for_messages, line_no,
+                       "radius '" + shorten(f[2], 40) + "' is not a number in (0, " +
+                           std::to_string(int(kMaxTableRadiusA)) + "] (Angstrom)");
     auto key = std::make_pair(upper(f[0]), upper(f[1]));
     auto [it, inserted] = first_line.emplace(key, line_no);
     if (!inserted)
       throw InputError(name_for_messages, line_no,
-                       "repeated entry " + f[0] + " " + f[1] + " (first on line " + std::to_string(it->second) + ")");
+                       "repeated entry " + shorten(f[0], 40) + " " + shorten(f[1], 40) + " (first on line " + std::to_string(it->second) + ")");
     if (key.first == "*")
       t.wildcard_[key.second] = r;
     else
@@ -189,12 +193,7 @@ RadiiTable parse_radii_table(const std::string& text, const std::string& name_fo
 }
 
 RadiiTable load_radii_table(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read radius table");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": error reading radius table");
-  return parse_radii_table(ss.str(), path);
+  return parse_radii_table(read_input_file(path, "radius table", InputKind::Text), path);
 }
 
 double element_radius_A(int atomic_number) {

@@ -52,7 +52,11 @@ class RadiiTable {
   std::map<std::string, double> wildcard_;
 };
 
+// The largest radius a table may give (coarse-grained beads stay well below).
+constexpr double kMaxTableRadiusA = 100;
+
 // Parses the text of a radius table; `name_for_messages` stands for the file in errors.
+// Radii must be in (0, kMaxTableRadiusA] A.
 RadiiTable parse_radii_table(const std::string& text, const std::string& name_for_messages);
 // Reads and parses a radius table file (InputError if unreadable).
 RadiiTable load_radii_table(const std::string& path);

@@ -48,7 +48,8 @@ struct Node {
   std::vector<std::string> words;                  // chain (as is), resname/name (upper)
   std::vector<std::pair<long long, long long>> ranges;  // resid, index
   std::vector<int> elements;
-  std::unique_ptr<Node> a, b;
+  std::unique_ptr<Node> a;               // Not's operand
+  std::vector<std::unique_ptr<Node>> terms;  // And/Or: a chain "x or y or z" is one node (depth 1, not 3)
 };
 using NodePtr = std::unique_ptr<Node>;
 
@@ -68,8 +69,14 @@ class Parser {
 
  private:
   [[noreturn]] void error(const std::string& msg, const Token& t) const {
-    throw InputError("selection \"" + expr_ + "\" : " + msg + " at column " +
-                     std::to_string(t.column));
+    // A long expression is not echoed whole: the 30 characters before the column say where.
+    std::string shown = expr_;
+    if (shown.size() > 80) {
+      const size_t at = std::min(size_t(std::max(t.column - 1, 0)), shown.size());
+      const size_t from = at > 30 ? at - 30 : 0;
+      shown = (from > 0 ? "..." : "") + shown.substr(from, 60) + (from + 60 < shown.size() ? "..." : "");
+    }
+    throw InputError("selection \"" + shown + "\" : " + msg + " at column " + std::to_string(t.column));
   }
 
   void tokenize() {
@@ -109,32 +116,29 @@ class Parser {
   const Token& tok() const { return tokens_[pos_]; }
   bool at_word(const char* lower) const { return tok().kind == Token::Word && tok().lower == lower; }
 
-  NodePtr binary(Node::Op op, NodePtr a, NodePtr b) {
+  // `term (OP term)*` as one n-ary node: the tree's depth grows only with parentheses
+  // and 'not' (bounded by kMaxDepth), never with the length of a chain.
+  template <typename Term>
+  NodePtr chain(Node::Op op, const char* word, const Token* after, Term term) {
+    NodePtr first = term(after);
+    if (!at_word(word)) return first;
     auto n = std::make_unique<Node>();
     n->op = op;
-    n->a = std::move(a);
-    n->b = std::move(b);
+    n->terms.push_back(std::move(first));
+    while (at_word(word)) {
+      const Token& t = tok();
+      ++pos_;
+      n->terms.push_back(term(&t));
+    }
     return n;
   }
 
   NodePtr parse_or(const Token* after) {
-    NodePtr left = parse_and(after);
-    while (at_word("or")) {
-      const Token& op = tok();
-      ++pos_;
-      left = binary(Node::Or, std::move(left), parse_and(&op));
-    }
-    return left;
+    return chain(Node::Or, "or", after, [this](const Token* a) { return parse_and(a); });
   }
 
   NodePtr parse_and(const Token* after) {
-    NodePtr left = parse_not(after);
-    while (at_word("and")) {
-      const Token& op = tok();
-      ++pos_;
-      left = binary(Node::And, std::move(left), parse_not(&op));
-    }
-    return left;
+    return chain(Node::And, "and", after, [this](const Token* a) { return parse_not(a); });
   }
 
   NodePtr parse_not(const Token* after) {
@@ -143,7 +147,9 @@ class Parser {
     if (at_word("not")) {
       const Token& op = tok();
       ++pos_;
-      n = binary(Node::Not, parse_not(&op), nullptr);
+      n = std::make_unique<Node>();
+      n->op = Node::Not;
+      n->a = parse_not(&op);
     } else {
       n = parse_primary(after);
     }
@@ -324,9 +330,11 @@ std::vector<uint8_t> evaluate(const Node& n, const Structure& s) {
       break;
     case Node::And:
     case Node::Or: {
-      m = evaluate(*n.a, s);
-      std::vector<uint8_t> r = evaluate(*n.b, s);
-      for (size_t i = 0; i < count; ++i) m[i] = n.op == Node::And ? (m[i] && r[i]) : (m[i] || r[i]);
+      m = evaluate(*n.terms[0], s);
+      for (size_t k = 1; k < n.terms.size(); ++k) {
+        const std::vector<uint8_t> r = evaluate(*n.terms[k], s);
+        for (size_t i = 0; i < count; ++i) m[i] = n.op == Node::And ? (m[i] && r[i]) : (m[i] || r[i]);
+      }
       break;
     }
   }

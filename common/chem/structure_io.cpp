@@ -22,6 +22,8 @@
 
 #include "common/chem/element_data.h"
 #include "common/base/error.h"
+#include "common/base/input_file.h"
+#include "common/base/resource_limits.h"
 
 namespace ocular {
 namespace {
@@ -90,7 +92,8 @@ std::string gunzip(const std::string& in, const std::string& name) {
   z_stream zs{};
   if (inflateInit2(&zs, 16 + MAX_WBITS) != Z_OK) fail(name, "cannot initialise zlib");
   std::string out;
-  out.reserve(in.size() * 4);
+  const uint64_t limit = resource_limits().max_input_bytes;
+  out.reserve(std::min<size_t>(in.size() * 4, limit));
   zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
   zs.avail_in = static_cast<uInt>(in.size());
   char buf[1 << 16];
@@ -98,7 +101,19 @@ std::string gunzip(const std::string& in, const std::string& name) {
     zs.next_out = reinterpret_cast<Bytef*>(buf);
     zs.avail_out = sizeof(buf);
     int ret = inflate(&zs, Z_NO_FLUSH);
-    out.append(buf, sizeof(buf) - zs.avail_out);
+    const size_t got = sizeof(buf) - zs.avail_out;
+    if (out.size() + got > limit) {
+      inflateEnd(&zs);
+      fail_input_too_large(name + " (decompressed)", double(out.size() + got));
+    }
+    try {
+      // Checked as it inflates: a bomb of zeros stops at its first block.
+      check_text(std::string(buf, got), name, "structure file (after gzip decompression)", out.size());
+    } catch (...) {
+      inflateEnd(&zs);
+      throw;
+    }
+    out.append(buf, got);
     if (ret == Z_STREAM_END) {
       if (zs.avail_in == 0) break;
       // Another gzip member follows (or trailing garbage: then the magic is missing).
@@ -121,16 +136,7 @@ std::string gunzip(const std::string& in, const std::string& name) {
 }
 
 std::string read_file_text(const std::string& path) {
-  std::error_code ec;
-  auto st = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(st)) fail(path, "no such file");
-  if (std::filesystem::is_directory(st)) fail(path, "is a directory, not a structure file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) fail(path, "read error");
-  std::string bytes = ss.str();
+  std::string bytes = read_input_file(path, "structure file", InputKind::TextOrGzip);
   if (has_magic(bytes, 0x1f, 0x8b)) return gunzip(bytes, path);
   if (has_magic(bytes, 0x1f, 0x9d))
     fail(path, "Unix compress (.Z) data is not supported: decompress it first (gzip -dc)");
@@ -368,8 +374,12 @@ uint8_t residue_flags(const gemmi::Residue& r) {
   uint8_t f = 0;
   bool water = ri.is_water() || r.entity_type == gemmi::EntityType::Water;
   if (water) f |= ATOM_WATER;
-  if (water || r.het_flag == 'H' || r.entity_type == gemmi::EntityType::NonPolymer ||
-      r.entity_type == gemmi::EntityType::Branched)
+  // An ATOM record (group_PDB ATOM) is polymer whatever the entity says: gemmi calls
+  // a one-residue chain a non-polymer entity, which would hide a single residue.
+  const bool atom_record = r.het_flag == 'A';
+  if (water || r.het_flag == 'H' ||
+      (!atom_record && (r.entity_type == gemmi::EntityType::NonPolymer ||
+                        r.entity_type == gemmi::EntityType::Branched)))
     f |= ATOM_HETERO;
   if (!water) {
     if (ri.is_amino_acid() ||
@@ -478,6 +488,8 @@ Structure parse_text(std::string text, const std::string& name, const LoadOption
     fail(name, "unknown format: neither PDB (no PDB records such as ATOM or HEADER) nor mmCIF "
                "(no data_ block)");
 
+  // gemmi's document and structure, and ours: measured at most ~6x the text (mmCIF).
+  check_memory(double(text.size()) * 8.0, name + ": reading " + format_bytes(double(text.size())));
   gemmi::Structure gst;
   try {
     if (format == Format::Pdb) {

@@ -18,7 +18,10 @@ Camera::Camera(Projection projection, const Vec3d& eye, const Vec3d& target, con
   if (width <= 0 || height <= 0) throw InputError("camera: image size must be positive");
   Vec3d f = target - eye;
   double fl = length(f);
-  if (!(fl > 0) || !std::isfinite(fl)) throw InputError("camera: eye and target coincide");
+  if (!is_finite(eye) || !is_finite(target) || !std::isfinite(fl))
+    throw InputError("camera: the eye or the target is not a finite point (an auto-framed view of a huge extent, "
+                     "fov_deg or margin?)");
+  if (!(fl > 0)) throw InputError("camera: eye and target coincide");
   forward_ = f / fl;
   Vec3d r = cross(forward_, up);
   double rl = length(r);

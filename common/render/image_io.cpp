@@ -18,6 +18,8 @@
 #include "common/base/atomic_file.h"
 #include "common/base/color.h"
 #include "common/base/error.h"
+#include "common/base/resource_limits.h"
+#include "common/base/text.h"
 
 namespace ocular {
 
@@ -35,6 +37,29 @@ bool valid_metadata_key(const std::string& key) {
   if (colon == std::string::npos || colon == 0 || colon + 1 == key.size()) return false;
   std::string ns = key.substr(0, colon);
   return ns != "oiio" && ns != "openexr";
+}
+
+// Every number written or read is finite; only Z may be +inf (the background,
+// docs/aovs.md). A bad value read is the file's fault (InputError); one about to be
+// written is a failure of the run (not written).
+void check_finite(const Frame& f, const std::string& path, bool reading) {
+  auto finite = [&](const char* name, const std::vector<float>& plane, int stride, bool z) {
+    for (size_t k = 0; k < plane.size(); ++k) {
+      const float v = plane[k];
+      if (std::isfinite(v) || (z && v == HUGE_VALF)) continue;
+      const size_t p = k / size_t(stride);
+      const std::string where = "the " + std::string(name) + " plane holds " + std::to_string(v) + " at pixel (" +
+                                std::to_string(p % size_t(f.width)) + ", " + std::to_string(p / size_t(f.width)) + ")";
+      if (reading) throw InputError(path + ": " + where + " (values must be finite; Z may be +inf)");
+      throw std::runtime_error(path + ": not written: " + where + "; every value written must be finite");
+    }
+  };
+  finite("RGBA", f.rgba, 4, false);
+  finite("Z", f.z, 1, true);
+  finite("N", f.normal, 3, false);
+  finite("AO", f.ao, 1, false);
+  finite("AO_stderr", f.ao_stderr, 1, false);
+  finite("albedo", f.albedo, 3, false);
 }
 
 void check_frame(const Frame& f, const std::string& path) {
@@ -58,6 +83,7 @@ void check_frame(const Frame& f, const std::string& path) {
   for (int32_t id : f.atom_id)
     if (id < -1 || id >= MAX_EXACT_ID)
       bad("atom_id " + std::to_string(id) + " is outside -1..2^24-1 (not exact as a float channel)");
+  check_finite(f, path, false);
   for (const auto& kv : f.metadata)
     if (!valid_metadata_key(kv.first))
       bad("metadata key \"" + kv.first + "\" must look like \"namespace:name\" (not oiio: or openexr:)");
@@ -82,8 +108,8 @@ void check_output_path(const std::string& path, const char* ext) {
 
 // fill(y0, y1, buffer) writes rows [y0, y1) as interleaved channels of type T.
 template <typename T, typename Fill>
-void write_atomic(const std::string& path, const char* format, const OIIO::ImageSpec& spec, Fill fill) {
-  AtomicFile file(path);
+void write_temporary(AtomicFile& file, const std::string& path, const char* format, const OIIO::ImageSpec& spec,
+                     Fill fill) {
   auto out = OIIO::ImageOutput::create(format);
   if (!out) throw DeviceError(path + ": OpenImageIO has no " + format + " writer: " + OIIO::geterror());
   if (!out->open(file.temp_path(), spec))
@@ -100,8 +126,6 @@ void write_atomic(const std::string& path, const char* format, const OIIO::Image
     }
   }
   if (!out->close()) throw DeviceError(path + ": cannot write " + file.temp_path() + ": " + out->geterror());
-  out.reset();
-  file.commit();
 }
 
 // One channel of the EXR: where its values come from.
@@ -151,9 +175,9 @@ std::vector<std::string> exr_channel_names(const Frame& frame) {
   return names;
 }
 
-void write_exr(const Frame& frame, const std::string& path) {
-  check_output_path(path, ".exr");
-  check_frame(frame, path);
+namespace {
+
+void write_exr_temporary(const Frame& frame, AtomicFile& file, const std::string& path) {
   std::vector<std::string> names;
   std::vector<ChannelSource> sources;
   add_planes(frame, &names, &sources);
@@ -165,7 +189,7 @@ void write_exr(const Frame& frame, const std::string& path) {
   spec.attribute("oiio:ColorSpace", "Linear");
   for (const auto& kv : frame.metadata) spec.attribute(kv.first, kv.second);
   const size_t w = size_t(frame.width);
-  write_atomic<float>(path, "openexr", spec, [&](int y0, int y1, float* out) {
+  write_temporary<float>(file, path, "openexr", spec, [&](int y0, int y1, float* out) {
     for (size_t p = size_t(y0) * w; p < size_t(y1) * w; ++p) {
       for (const ChannelSource& c : sources) {
         const size_t k = p * size_t(c.stride) + size_t(c.offset);
@@ -175,22 +199,54 @@ void write_exr(const Frame& frame, const std::string& path) {
   });
 }
 
-void write_png(const Frame& frame, const std::string& path) {
-  check_output_path(path, ".png");
-  check_frame(frame, path);
+void write_png_temporary(const Frame& frame, AtomicFile& file, const std::string& path) {
   OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
   for (const auto& kv : frame.metadata) spec.attribute(kv.first, kv.second);
   const size_t w = size_t(frame.width);
-  write_atomic<uint8_t>(path, "png", spec, [&](int y0, int y1, uint8_t* out) {
+  write_temporary<uint8_t>(file, path, "png", spec, [&](int y0, int y1, uint8_t* out) {
     for (size_t p = size_t(y0) * w; p < size_t(y1) * w; ++p)
       for (size_t c = 0; c < 3; ++c) *out++ = to_srgb8(frame.rgba[4 * p + c]);
   });
 }
 
+}  // namespace
+
+FrameOutput::FrameOutput(const std::string& exr_path, const std::string& png_path)
+    : exr_path_(exr_path), png_path_(png_path) {
+  if (!exr_path.empty()) check_output_path(exr_path, ".exr");
+  if (!png_path.empty()) check_output_path(png_path, ".png");
+  if (!exr_path.empty()) exr_ = std::make_unique<AtomicFile>(exr_path);
+  if (!png_path.empty()) png_ = std::make_unique<AtomicFile>(png_path);
+}
+
+FrameOutput::~FrameOutput() = default;
+
+void FrameOutput::write(const Frame& frame) {
+  if (exr_) check_frame(frame, exr_path_);
+  if (png_) check_frame(frame, png_path_);
+  // Both temporaries complete before either replaces its target: a failure leaves the
+  // old pair (or nothing) and never a new EXR beside an old PNG.
+  if (exr_) write_exr_temporary(frame, *exr_, exr_path_);
+  if (png_) write_png_temporary(frame, *png_, png_path_);
+  if (exr_) exr_->commit();
+  if (png_) png_->commit();
+}
+
+void write_exr(const Frame& frame, const std::string& path) { FrameOutput(path, "").write(frame); }
+
+void write_png(const Frame& frame, const std::string& path) { FrameOutput("", path).write(frame); }
+
 Frame read_exr(const std::string& path) {
+  {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not an EXR file");
+    if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+    const uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > resource_limits().max_input_bytes) fail_input_too_large(path, double(size));
+  }
   auto in = OIIO::ImageInput::open(path);
-  if (!in) throw InputError(path + ": cannot read image: " + OIIO::geterror());
+  if (!in) throw InputError(path + ": cannot read image: " + shorten(OIIO::geterror(), 200));
   if (std::string(in->format_name()) != "openexr")
     throw InputError(path + ": not an OpenEXR file (" + in->format_name() + ")");
   const OIIO::ImageSpec spec = in->spec();
@@ -199,13 +255,18 @@ Frame read_exr(const std::string& path) {
   std::map<std::string, int> index;
   for (int c = 0; c < spec.nchannels; ++c) index[spec.channelnames[size_t(c)]] = c;
   const int nch = spec.nchannels;
+  if (spec.width <= 0 || spec.height <= 0 || nch <= 0) throw InputError(path + ": empty image");
+  // The pixels as read, the planes, and the caller's copies: about three times the floats.
+  check_memory(3.0 * 4.0 * double(spec.width) * double(spec.height) * double(nch),
+               path + ": reading a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " EXR of " +
+                   std::to_string(nch) + " channels");
   Frame f;
   f.width = spec.width;
   f.height = spec.height;
   const size_t n = f.pixel_count();
   std::vector<float> px(n * size_t(nch));
   if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, px.data()))
-    throw DeviceError(path + ": cannot read pixels: " + in->geterror());
+    throw InputError(path + ": cannot read pixels (truncated or corrupt EXR?): " + shorten(in->geterror(), 200));
   in->close();
 
   // Copies channels `names` (all or none must exist) into `plane`; false when none exist.
@@ -251,6 +312,7 @@ Frame read_exr(const std::string& path) {
   for (const auto& p : spec.extra_attribs)
     if (p.type() == OIIO::TypeDesc::STRING && valid_metadata_key(p.name().string()))
       f.metadata[p.name().string()] = p.get_string();
+  check_finite(f, path, true);
   return f;
 }
 

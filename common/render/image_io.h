@@ -2,9 +2,12 @@
 // temporary file in the target's folder ("<stem>.tmp-<pid>-<n><ext>") that is renamed over
 // the target only after a successful close; on failure the temporary is removed and the
 // old target, if any, is left untouched.
+// Every value written must be finite (Z may be +inf, the background): a Frame holding
+// NaN or inf is not written (std::runtime_error naming the plane and pixel).
 // Errors: InputError for what the caller can fix (missing output folder, wrong extension,
 // inconsistent Frame, unreadable or unsuitable input file); DeviceError for I/O failures.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +20,26 @@ namespace ocular {
 // planes that are present. (OpenEXR itself stores channels sorted by name, and readers
 // such as OpenImageIO present them in their own canonical order: look channels up by name.)
 std::vector<std::string> exr_channel_names(const Frame& frame);
+
+class AtomicFile;
+
+// An EXR and/or PNG output made all-or-nothing. The constructor checks the names and
+// creates both temporaries at once, so an output that cannot be written (missing or
+// read-only folder, a target that is a folder) fails before any rendering; write()
+// completes both temporaries and only then renames them over their targets. An empty
+// path leaves that file out. Removed on a signal like any AtomicFile.
+class FrameOutput {
+ public:
+  FrameOutput(const std::string& exr_path, const std::string& png_path);
+  ~FrameOutput();
+  FrameOutput(const FrameOutput&) = delete;
+  FrameOutput& operator=(const FrameOutput&) = delete;
+  void write(const Frame& frame);
+
+ private:
+  std::string exr_path_, png_path_;
+  std::unique_ptr<AtomicFile> exr_, png_;
+};
 
 // One-part scanline OpenEXR, 32-bit float channels, ZIP compression; Frame::metadata as
 // string attributes (keys must look like "namespace:name", e.g. "ocular:backend").

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "common/base/error.h"
+#include "common/base/resource_limits.h"
 
 namespace ocular {
 
@@ -49,6 +50,10 @@ DensityGridLayout density_grid_layout(const GaussianSurfacePrim& s, int64_t max_
                   double(max_points) * bytes_per_point / 1073741824.0);
     throw InputError(buf);
   }
+  // The grid and as much again for what is made from it (the mesh, the level set).
+  char what[160];
+  std::snprintf(what, sizeof what, "Gaussian surface: a %.0f x %.0f x %.0f grid at %g A spacing", n[0], n[1], n[2], h);
+  check_memory(2.0 * total * double(bytes_per_point), what);
   g.nx = int64_t(n[0]);
   g.ny = int64_t(n[1]);
   g.nz = int64_t(n[2]);

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "common/base/error.h"
+#include "common/base/input_file.h"
+#include "common/chem/selection.h"
 #include "common/scene/metric_names.h"
 #include "common/scene/strict_json.h"
 #include "common/scene/value_checks.h"
@@ -25,10 +27,36 @@ using namespace strict_json;
 namespace fs = std::filesystem;
 
 constexpr int MAX_IMAGE_SIZE = 16384;
+constexpr double kMaxIsovalue = 100;
+constexpr double kMaxCoordinateA = 1e9;  // points and lengths a scene may name
+
+std::string get_selection(const Node& n) {
+  std::string s = get_nonempty_string(n);
+  try {
+    check_selection_syntax(s);
+  } catch (const InputError& e) {
+    n.fail(e.what());
+  }
+  return s;
+}
+
+Vec3d get_point(const Node& n) {
+  Vec3d p = get_vec3(n);
+  for (int a = 0; a < 3; ++a)
+    if (!(std::fabs(p[a]) <= kMaxCoordinateA))
+      element(n, size_t(a)).fail("must be within +-" + format_number(kMaxCoordinateA) + " A, got " +
+                                 describe(n.j[size_t(a)]));
+  return p;
+}
 
 // ---- sections --------------------------------------------------------------------
 
-bool parallel(const Vec3d& a, const Vec3d& b) { return length(cross(normalize(a), normalize(b))) < 1e-6; }
+// Directions are scaled by their largest component first: huge vectors stay finite.
+Vec3d unit(const Vec3d& v) {
+  const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  return m > 0 ? normalize(Vec3d{v.x / m, v.y / m, v.z / m}) : v;
+}
+bool parallel(const Vec3d& a, const Vec3d& b) { return length(cross(unit(a), unit(b))) < 1e-6; }
 
 const std::vector<std::string> REPR_NAMES = {"spacefill", "sas", "sticks", "ball-and-stick", "gaussian", "ses"};
 const std::vector<std::string> SCHEME_NAMES = {"element", "chain", "residue", "bfactor", "uniform"};
@@ -113,21 +141,26 @@ Representation parse_representation(const Node& n, size_t structure_count, const
                    ? " structure, index 0)"
                    : " structures, indices 0.." + std::to_string(structure_count - 1) + ")"));
   }
-  if (auto c = opt(n, "selection")) r.selection = get_nonempty_string(*c);
+  if (auto c = opt(n, "selection")) r.selection = get_selection(*c);
   if (auto c = opt(n, "color")) r.color = parse_color(*c);
   if (auto c = opt(n, "radii")) {
     r.radii = get_nonempty_string(*c);
     if (r.radii != "element" && r.radii != "protor" && r.radii != "bondi") r.radii = resolve_path(r.radii, base_dir);
   }
-  if (auto c = opt(n, "radius_scale")) r.radius_scale = get_positive(*c);
+  if (auto c = opt(n, "radius_scale")) r.radius_scale = get_in_range(*c, 0, 10, "", true);
   if (auto c = opt(n, "probe_radius_A")) {
     r.probe_radius_A = get_number(*c);
     if (auto problem = probe_radius_problem(r.probe_radius_A)) c->fail(*problem);
   }
-  if (auto c = opt(n, "stick_radius_A")) r.stick_radius_A = get_positive(*c);
-  if (auto c = opt(n, "ball_scale")) r.ball_scale = get_positive(*c);
-  if (auto c = opt(n, "isovalue")) r.isovalue = get_number(*c);  // <= 0 or too high: an empty surface, stated
-  if (auto c = opt(n, "grid_spacing_A")) r.grid_spacing_A = get_positive(*c);
+  if (auto c = opt(n, "stick_radius_A")) r.stick_radius_A = get_in_range(*c, 0, 10, "A", true);
+  if (auto c = opt(n, "ball_scale")) r.ball_scale = get_in_range(*c, 0, 10, "", true);
+  if (auto c = opt(n, "isovalue")) {
+    // <= 0: an empty surface, stated when the geometry is built; above 100 no real
+    // structure's density reaches it (each atom contributes at most 1).
+    r.isovalue = get_number(*c);
+    if (r.isovalue > kMaxIsovalue) c->fail("must be at most " + format_number(kMaxIsovalue) + ", got " + describe(c->j));
+  }
+  if (auto c = opt(n, "grid_spacing_A")) r.grid_spacing_A = get_in_range(*c, 0, 10, "A", true);
   if (auto c = opt(n, "cutoff_sigmas")) {
     r.cutoff_sigmas = get_positive(*c);
     if (r.cutoff_sigmas < 2 || r.cutoff_sigmas > 10) c->fail("must be in [2, 10], got " + describe(c->j));
@@ -152,24 +185,22 @@ CameraSpec parse_camera(const Node& n) {
   } else {
     c.auto_frame = !(eye || target);
   }
-  if (auto k = opt(n, "frame_selection")) c.frame_selection = get_nonempty_string(*k);
+  if (auto k = opt(n, "frame_selection")) c.frame_selection = get_selection(*k);
   if (auto k = opt(n, "view_direction")) c.view_direction = get_direction(*k);
-  if (eye) c.eye = get_vec3(*eye);
-  if (target) c.target = get_vec3(*target);
+  if (eye) c.eye = get_point(*eye);
+  if (target) c.target = get_point(*target);
   auto up = opt(n, "up");
   if (up) c.up = get_direction(*up);
-  if (auto k = opt(n, "fov_deg")) {
-    c.fov_deg = get_number(*k);
-    if (!(c.fov_deg > 0 && c.fov_deg < 180)) k->fail("must be in (0, 180) degrees, got " + describe(k->j));
-  }
-  if (auto k = opt(n, "ortho_height_A")) c.ortho_height_A = get_positive(*k);
-  if (auto k = opt(n, "margin")) c.margin = get_positive(*k);
+  if (auto k = opt(n, "fov_deg")) c.fov_deg = get_in_range(*k, 0.01, 179, "degrees");
+  if (auto k = opt(n, "ortho_height_A")) c.ortho_height_A = get_in_range(*k, 0, kMaxCoordinateA, "A", true);
+  if (auto k = opt(n, "margin")) c.margin = get_in_range(*k, 0.01, 100);
   const Node up_node = up ? *up : n;
   const std::string up_name = up ? "\"up\"" : "the default \"up\" [0, 1, 0]";
   if (c.auto_frame) {
     if (parallel(c.view_direction, c.up)) up_node.fail(up_name + " is parallel to \"view_direction\"");
   } else {
-    if (c.eye == c.target) (eye ? *eye : *target).fail("\"eye\" and \"target\" are the same point");
+    if (!(length(c.target - c.eye) > 1e-6 * std::max(length(c.eye), length(c.target))))
+      (eye ? *eye : *target).fail("\"eye\" and \"target\" are the same point");
     if (parallel(c.target - c.eye, c.up))
       up_node.fail(up_name + " is parallel to the view direction (target - eye)");
   }
@@ -184,7 +215,7 @@ DirectionalLight parse_light(const Node& n) {
     l.space =
         get_choice(*k, {"camera", "world"}, "light space") == 0 ? LightSpace::Camera : LightSpace::World;
   if (auto k = opt(n, "color")) l.color = get_color(*k);
-  if (auto k = opt(n, "intensity")) l.intensity = get_at_least(*k, 0);
+  if (auto k = opt(n, "intensity")) l.intensity = get_in_range(*k, 0, 1000);
   return l;
 }
 
@@ -337,10 +368,10 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
   }
   if (auto c = opt(n, "material")) {
     check_keys(*c, {"ambient", "diffuse", "specular", "shininess"});
-    if (auto k = opt(*c, "ambient")) s.material.ambient = get_at_least(*k, 0);
-    if (auto k = opt(*c, "diffuse")) s.material.diffuse = get_at_least(*k, 0);
-    if (auto k = opt(*c, "specular")) s.material.specular = get_at_least(*k, 0);
-    if (auto k = opt(*c, "shininess")) s.material.shininess = get_at_least(*k, 0);
+    if (auto k = opt(*c, "ambient")) s.material.ambient = get_in_range(*k, 0, 100);
+    if (auto k = opt(*c, "diffuse")) s.material.diffuse = get_in_range(*k, 0, 100);
+    if (auto k = opt(*c, "specular")) s.material.specular = get_in_range(*k, 0, 100);
+    if (auto k = opt(*c, "shininess")) s.material.shininess = get_in_range(*k, 0, 10000);
   }
   if (auto c = opt(n, "image")) {
     check_keys(*c, {"width", "height", "background"});
@@ -355,21 +386,24 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
       static const std::vector<std::string> names = {"ray", "object", "screen", "darkening", "none"};
       parse_ao_method(names[get_choice(*k, names, "AO method")], &s.ao.method);
     }
-    if (auto k = opt(*c, "max_distance_A"); k && !k->j.is_null()) s.ao.max_distance_A = get_positive(*k);
-    if (auto k = opt(*c, "volume_resolution")) s.ao.volume_resolution = int(get_integer(*k, 1, 1024));
-    if (auto k = opt(*c, "density_scale_g")) s.ao.density_scale_g = get_at_least(*k, 0);
+    if (auto k = opt(*c, "max_distance_A"); k && !k->j.is_null())
+      s.ao.max_distance_A = get_in_range(*k, 0, kMaxCoordinateA, "A", true);
+    // The ranges are what the real-time backend can do (a 512^3 volume is 0.5 GiB of
+    // 3D texture; the blur kernel's radius is compiled for 32 pixels).
+    if (auto k = opt(*c, "volume_resolution")) s.ao.volume_resolution = int(get_integer(*k, 1, 512));
+    if (auto k = opt(*c, "density_scale_g")) s.ao.density_scale_g = get_in_range(*k, 0, 1000);
     if (auto k = opt(*c, "ssao_samples")) s.ao.ssao_samples = int(get_integer(*k, 1, 1024));
-    if (auto k = opt(*c, "ssao_radius_A")) s.ao.ssao_radius_A = get_positive(*k);
-    if (auto k = opt(*c, "ssao_blur_px")) s.ao.ssao_blur_px = int(get_integer(*k, 0, 64));
-    if (auto k = opt(*c, "darkening_strength")) s.ao.darkening_strength = get_at_least(*k, 0);
-    if (auto k = opt(*c, "darkening_sigma_px")) s.ao.darkening_sigma_px = get_positive(*k);
+    if (auto k = opt(*c, "ssao_radius_A")) s.ao.ssao_radius_A = get_in_range(*k, 0, 1000, "A", true);
+    if (auto k = opt(*c, "ssao_blur_px")) s.ao.ssao_blur_px = int(get_integer(*k, 0, 32));
+    if (auto k = opt(*c, "darkening_strength")) s.ao.darkening_strength = get_in_range(*k, 0, 100);
+    if (auto k = opt(*c, "darkening_sigma_px")) s.ao.darkening_sigma_px = get_in_range(*k, 0, 1000, "px", true);
   }
   if (auto c = opt(n, "render")) {
     check_keys(*c, {"spp", "ao_rays_per_sample", "target_error", "time_budget_s", "seed"});
     if (auto k = opt(*c, "spp")) s.render.spp = int(get_integer(*k, 1, std::numeric_limits<int>::max()));
     if (auto k = opt(*c, "ao_rays_per_sample")) s.render.ao_rays_per_sample = int(get_integer(*k, 1, 4096));
-    if (auto k = opt(*c, "target_error")) s.render.target_error = get_at_least(*k, 0);
-    if (auto k = opt(*c, "time_budget_s")) s.render.time_budget_s = get_at_least(*k, 0);
+    if (auto k = opt(*c, "target_error")) s.render.target_error = get_in_range(*k, 0, 1);
+    if (auto k = opt(*c, "time_budget_s")) s.render.time_budget_s = get_in_range(*k, 0, 1e7, "s");
     if (auto k = opt(*c, "seed")) s.render.seed = get_uint64(*k);
   }
   if (auto c = opt(n, "aovs")) s.aovs = parse_aovs(*c);
@@ -378,14 +412,8 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
 }
 
 Scene load_scene_file(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read scene file: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read scene file: " + std::strerror(errno));
-  return parse_scene_json(text.str(), path, fs::path(path).parent_path().string());
+  const std::string text = read_input_file(path, "scene file", InputKind::Text);
+  return parse_scene_json(text, path, fs::path(path).parent_path().string());
 }
 
 std::string scene_to_json(const Scene& s) {

@@ -12,18 +12,20 @@ size_t edit_distance(const std::string& a_in, const std::string& b_in) {
   std::string a = a_in, b = b_in;
   for (auto* s : {&a, &b})
     for (char& c : *s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
-  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  // Three rows (the transposition looks two back): O(|b|) memory, whatever |a| is.
+  std::vector<size_t> prev2(b.size() + 1), prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
   for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
     for (size_t j = 1; j <= b.size(); ++j) {
       const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) cur[j] = std::min(cur[j], prev2[j - 2] + 1);
     }
+    std::swap(prev2, prev);
+    std::swap(prev, cur);
   }
-  return d[a.size()][b.size()];
+  return prev[b.size()];
 }
 
 bool is_prefix_ci(const std::string& p, const std::string& s) {
@@ -38,6 +40,12 @@ std::string nearest(const std::string& word, const std::vector<std::string>& can
   std::string best;
   size_t best_d = std::numeric_limits<size_t>::max();
   for (const auto& c : candidates) {
+    // A word much longer than every candidate is no typo of one (and its distance would
+    // cost |word| x |candidate| to compute): only prefixes of it are considered.
+    if (word.size() > 2 * c.size() + 8) {
+      if (is_prefix_ci(c, word) && c.size() >= 4 && best.empty()) best = c;
+      continue;
+    }
     size_t d = edit_distance(word, c);
     if (d > std::max<size_t>(2, c.size() / 3) && !is_prefix_ci(word, c) && !is_prefix_ci(c, word)) continue;
     if (d < best_d) best_d = d, best = c;
@@ -51,9 +59,23 @@ std::string quoted_list(const std::vector<std::string>& names) {
   return s;
 }
 
+std::string quote(const std::string& text) {
+  return Json(text).dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 std::string describe(const Json& v) {
-  std::string s = v.dump();
-  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+  // Never dump a container: its depth and size are the input's, and dump() recurses.
+  if (v.is_structured()) {
+    // A few scalars are shown as written ([1,2]); anything nested or long by its size.
+    bool flat = v.size() <= 16;
+    for (const Json& e : v) flat = flat && !(e.is_structured() && !e.empty());
+    if (flat) return shorten(v.dump(-1, ' ', false, Json::error_handler_t::replace), 40);
+    const std::string n = std::to_string(v.size());
+    if (v.is_object()) return "an object of " + n + (v.size() == 1 ? " key" : " keys");
+    return "an array of " + n + (v.size() == 1 ? " value" : " values");
+  }
+  if (v.is_string()) return quote(shorten(v.get_ref<const std::string&>(), 37));
+  return shorten(v.dump(), 40);
 }
 
 std::string format_number(double v) {
@@ -64,7 +86,8 @@ std::string format_number(double v) {
 std::string key_path(const std::string& parent, const std::string& key) {
   bool ident = !key.empty() && !std::isdigit(static_cast<unsigned char>(key[0]));
   for (char c : key) ident = ident && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
-  return ident ? parent + "." + key : parent + "[" + Json(key).dump() + "]";
+  return ident && key.size() <= kMaxEchoedKey ? parent + "." + key
+                                              : parent + "[" + quote(shorten(key, kMaxEchoedKey)) + "]";
 }
 
 void expect_object(const Node& n) {
@@ -121,6 +144,13 @@ double get_positive(const Node& n) {
   return v;
 }
 
+double get_in_range(const Node& n, double lo, double hi, const std::string& unit, bool open_low) {
+  const double v = get_number(n);
+  if ((open_low ? v > lo : v >= lo) && v <= hi) return v;
+  n.fail("must be in " + std::string(open_low ? "(" : "[") + format_number(lo) + ", " + format_number(hi) + "]" +
+         (unit.empty() ? "" : " " + unit) + ", got " + describe(n.j));
+}
+
 int64_t get_integer(const Node& n, int64_t lo, int64_t hi) {
   const std::string range = "must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
   if (n.j.is_number_unsigned()) {
@@ -175,8 +205,13 @@ Vec3d get_vec3(const Node& n) {
 
 Vec3d get_direction(const Node& n) {
   Vec3d v = get_vec3(n);
-  if (length(v) == 0) n.fail("must not be the zero vector");
-  return v;
+  // Scaled by its largest component first, so that [1e308, 1e308, 1e308] is a direction
+  // (its length would overflow) and [1e-300, 0, 0] is not lost to underflow.
+  const double m = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+  if (m == 0) n.fail("must not be the zero vector");
+  const double len = length(v);
+  if (std::isfinite(len) && len > 1e-100) return v;  // as written (scenes keep their text)
+  return normalize(Vec3d{v.x / m, v.y / m, v.z / m});
 }
 
 Rgb get_color(const Node& n) {
@@ -189,7 +224,7 @@ size_t get_choice(const Node& n, const std::vector<std::string>& names, const st
   for (size_t i = 0; i < names.size(); ++i)
     if (s == names[i]) return i;
   std::string guess = nearest(s, names);
-  n.fail("unknown " + what + " \"" + s + "\"" + (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)") +
+  n.fail("unknown " + what + " " + quote(shorten(s, kMaxEchoedKey)) + (guess.empty() ? "" : " (did you mean \"" + guess + "\"?)") +
          "; valid: " + quoted_list(names));
 }
 
@@ -204,10 +239,19 @@ Json parse_text(const std::string& text, const std::string& file) {
   auto bump = [&] {
     if (!stack.empty() && stack.back().array) ++stack.back().index;
   };
+  auto path_of = [&](size_t levels) {
+    std::string path = "$";
+    for (size_t i = 0; i < levels && i < 8; ++i)
+      path = stack[i].array ? path + "[" + std::to_string(stack[i].index) + "]" : key_path(path, stack[i].key);
+    return levels > 8 ? path + "..." : path;
+  };
   Json::parser_callback_t cb = [&](int, Json::parse_event_t ev, Json& parsed) {
     using E = Json::parse_event_t;
     if (ev == E::object_start || ev == E::array_start) {
       bump();
+      if (stack.size() >= kMaxDepth)
+        throw InputError(file + ": " + path_of(stack.size()) + ": nested deeper than " + std::to_string(kMaxDepth) +
+                         " levels (no scene needs more)");
       stack.push_back({ev == E::array_start, -1, "", {}});
     } else if (ev == E::object_end || ev == E::array_end) {
       stack.pop_back();
@@ -215,13 +259,8 @@ Json parse_text(const std::string& text, const std::string& file) {
       bump();
     } else if (ev == E::key) {
       std::string k = parsed.get<std::string>();
-      if (!stack.back().keys.insert(k).second) {
-        std::string path = "$";
-        for (size_t i = 0; i + 1 < stack.size(); ++i)
-          path = stack[i].array ? path + "[" + std::to_string(stack[i].index) + "]"
-                                : key_path(path, stack[i].key);
-        throw InputError(file + ": " + key_path(path, k) + ": duplicate key");
-      }
+      if (!stack.back().keys.insert(k).second)
+        throw InputError(file + ": " + key_path(path_of(stack.size() - 1), k) + ": duplicate key");
       stack.back().key = k;
     }
     return true;

@@ -19,6 +19,7 @@
 
 #include "common/base/color.h"
 #include "common/base/error.h"
+#include "common/base/text.h"
 #include "common/base/vec3.h"
 
 namespace ocular::strict_json {
@@ -38,7 +39,16 @@ std::string nearest(const std::string& word, const std::vector<std::string>& can
 
 std::string quoted_list(const std::vector<std::string>& names);
 
-// A value as the user wrote it, shortened.
+// Nesting depth a document may have (deeper input is refused while parsing, before any
+// recursive code sees it), and how much of a key or string a message echoes.
+constexpr size_t kMaxDepth = 64;
+constexpr size_t kMaxEchoedKey = 40;
+
+
+// `text` as a JSON string literal (invalid UTF-8 replaced, never thrown on).
+std::string quote(const std::string& text);
+
+// A value as the user wrote it, shortened; containers by their size only (no recursion).
 std::string describe(const Json& v);
 
 std::string format_number(double v);
@@ -75,6 +85,9 @@ double get_at_least(const Node& n, double lo);
 
 double get_positive(const Node& n);
 
+// A finite number in [lo, hi] ((lo, hi] with open_low); the message gives the range and `unit`.
+double get_in_range(const Node& n, double lo, double hi, const std::string& unit = "", bool open_low = false);
+
 // An integer in [lo, hi]; a float with an integral value (800.0) is accepted.
 int64_t get_integer(const Node& n, int64_t lo, int64_t hi);
 
@@ -88,6 +101,8 @@ std::string get_nonempty_string(const Node& n);
 
 Vec3d get_vec3(const Node& n);
 
+// A nonzero vector of 3 finite numbers: as written, or normalized where its length
+// would overflow or underflow (any magnitude up to DBL_MAX is a direction).
 Vec3d get_direction(const Node& n);
 
 Rgb get_color(const Node& n);

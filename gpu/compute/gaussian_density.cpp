@@ -61,10 +61,23 @@ void GaussianDensity::compute(const GaussianSurfacePrim& s, const GaussianDensit
   const double cell = std::max(s.max_cutoff_A(), 1e-6);
   const double H = layout_.spacing_A;
   const double ext[3] = {double(layout_.nx - 1) * H, double(layout_.ny - 1) * H, double(layout_.nz - 1) * H};
+  // At most max(8 cells per atom, 2^16) cells, whatever the extent or the spacing (two
+  // atoms 8000 A apart would otherwise ask for 1024^3): the cell edge grows until the
+  // grid fits; the kernel's one-cell neighbourhood stays exact as long as edge >= cutoff.
+  const double max_cells = std::max(8.0 * double(s.atoms.size()), 65536.0);
+  double edge = cell;
   int cd[3];
-  for (int a = 0; a < 3; ++a) cd[a] = int(std::min(1024.0, std::floor(ext[a] / cell) + 1));
-  // With the cap the cells may be larger than the cutoff; then the kernel's one-cell
-  // neighbourhood would miss atoms: use the larger cell edge that the cap implies.
+  for (;;) {
+    double cells = 1;
+    for (int a = 0; a < 3; ++a) {
+      cd[a] = int(std::min(1024.0, std::floor(ext[a] / edge) + 1));
+      cells *= cd[a];
+    }
+    if (cells <= max_cells) break;
+    edge *= 1.25;
+  }
+  // With the caps the cells may be larger than the cutoff; then the kernel's one-cell
+  // neighbourhood would miss atoms: use the larger cell edge that the caps imply.
   double cell_A = cell;
   for (int a = 0; a < 3; ++a) cell_A = std::max(cell_A, ext[a] / double(cd[a]) * (1 + 1e-9));
   const size_t ncells = size_t(cd[0]) * size_t(cd[1]) * size_t(cd[2]);

@@ -387,7 +387,7 @@ class BrokenInput : public ::testing::Test {
 
 TEST_F(BrokenInput, MissingFileAndDirectory) {
   EXPECT_EQ(load_error(dir_ + "/nope.pdb"), dir_ + "/nope.pdb: no such file");
-  EXPECT_EQ(load_error(dir_), dir_ + ": is a directory, not a structure file");
+  EXPECT_EQ(load_error(dir_), dir_ + ": is a folder, not a structure file");
 }
 
 TEST_F(BrokenInput, EmptyAndAtomless) {
@@ -468,7 +468,7 @@ TEST_F(BrokenInput, UnknownFormat) {
             dir_ + "/water.xyz: unknown format: neither PDB (no PDB records such as ATOM or HEADER) "
                    "nor mmCIF (no data_ block)");
   EXPECT_EQ(error_for("binary.pdb", std::string("\x01\x02\0\x03" "ATOM", 8)),
-            dir_ + "/binary.pdb: unknown format: binary data, not PDB or mmCIF text");
+            dir_ + "/binary.pdb: binary data (a NUL byte at offset 2), not a structure file");
   EXPECT_EQ(error_for("x.json", "{\"data_x\": 1}"),
             dir_ + "/x.json: unknown format: mmJSON is not supported (use PDB or mmCIF)");
 }

@@ -186,8 +186,7 @@ TEST(ImageIo, ReadExrRoundTripsEveryPlaneAndTheMetadata) {
   EXPECT_EQ(in->spec().z_channel, 4);
   in.reset();
 
-  EXPECT_EQ(error_of([&] { read_exr(dir + "/none.exr"); }).rfind(dir + "/none.exr: cannot read image: ", 0),
-            0u);
+  EXPECT_EQ(error_of([&] { read_exr(dir + "/none.exr"); }), dir + "/none.exr: no such file");
   write_png(f, dir + "/c.png");
   EXPECT_EQ(error_of([&] { read_exr(dir + "/c.png"); }), dir + "/c.png: not an OpenEXR file (png)");
   fs::remove_all(dir);
@@ -208,7 +207,8 @@ TEST(ImageIo, PngIsEightBitSrgbRgb) {
       f.rgba[4 * size_t(k) + size_t(c)] = float(linear_for_byte(c == 1 ? 255 - k : k));
     f.rgba[4 * size_t(k) + 3] = 0.5f;
   }
-  const float row2[] = {-0.5f, 2.0f, std::nanf(""), 0.5f, 0.0031308f, 1e-4f, INF, 0.2f};
+  // (NaN and inf are never written: FrameOutputTest.)
+  const float row2[] = {-0.5f, 2.0f, 0.0f, 0.5f, 0.0031308f, 1e-4f, 1e6f, 0.2f};
   for (size_t i = 0; i < 8; ++i)
     for (size_t c = 0; c < 3; ++c) f.rgba[4 * (256 + i) + c] = row2[i];
   write_png(f, dir + "/p.png");
@@ -271,15 +271,12 @@ TEST(ImageIo, FailedWritesLeaveTheOldFileAndNoTemporary) {
   EXPECT_EQ(slurp(dir + "/out.png"), old_png);
   EXPECT_EQ(listing(dir), (std::set<std::string>{"out.exr", "out.png"}));
 
-  // The rename fails (the target is a folder): the temporary is removed.
+  // The target is a folder: refused, nothing is created.
   fs::create_directory(dir + "/taken.exr");
   std::string e = error_of([&] { write_exr(good, dir + "/taken.exr"); });
-  EXPECT_EQ(
-      e.rfind(dir + "/taken.exr: cannot replace it with " + dir + "/taken.tmp-" + std::to_string(::getpid()),
-              0),
-      0u)
-      << e;
-  EXPECT_THROW(write_exr(good, dir + "/taken.exr"), DeviceError);
+  // (Refused before anything is written: the target is a folder.)
+  EXPECT_EQ(e, dir + "/taken.exr: is a folder, not an output file name");
+  EXPECT_THROW(write_exr(good, dir + "/taken.exr"), InputError);
   EXPECT_EQ(listing(dir), (std::set<std::string>{"out.exr", "out.png", "taken.exr"}));
   EXPECT_TRUE(fs::is_empty(dir + "/taken.exr"));
 
@@ -288,7 +285,7 @@ TEST(ImageIo, FailedWritesLeaveTheOldFileAndNoTemporary) {
   test::write_file(dir + "/ro/out.exr", "old");
   fs::permissions(dir + "/ro", fs::perms::owner_read | fs::perms::owner_exec);
   if (::access((dir + "/ro").c_str(), W_OK) != 0) {
-    EXPECT_THROW(write_exr(good, dir + "/ro/out.exr"), DeviceError);
+    EXPECT_THROW(write_exr(good, dir + "/ro/out.exr"), InputError);
     EXPECT_EQ(slurp(dir + "/ro/out.exr"), "old");
     EXPECT_EQ(listing(dir + "/ro"), (std::set<std::string>{"out.exr"}));
   }
@@ -297,8 +294,8 @@ TEST(ImageIo, FailedWritesLeaveTheOldFileAndNoTemporary) {
   // OpenImageIO cannot create the temporary (no files can be made in /proc, not even by root).
   if (fs::is_directory("/proc/self")) {
     e = error_of([&] { write_exr(good, "/proc/ocular_image_io_test.exr"); });
-    EXPECT_EQ(e.rfind("/proc/ocular_image_io_test.exr: cannot write /proc/ocular_image_io_test.tmp-", 0), 0u) << e;
-    EXPECT_THROW(write_png(good, "/proc/ocular_image_io_test.png"), DeviceError);
+    EXPECT_EQ(e.rfind("/proc/ocular_image_io_test.exr: cannot create a file in /proc", 0), 0u) << e;
+    EXPECT_THROW(write_png(good, "/proc/ocular_image_io_test.png"), InputError);
   }
 
   // A successful write replaces the old file.

@@ -245,7 +245,7 @@ TEST(SceneJson, WrongTypes) {
             "scene.json: $.camera.eye: expected an array of 3 numbers, got [1,2]");
   EXPECT_EQ(error_of(with(R"(, "image": [])")), "scene.json: $.image: expected an object, got []");
   EXPECT_EQ(error_of(with(R"(, "lights": {"direction": [0, 0, 1]})")),
-            "scene.json: $.lights: expected an array, got {\"direction\":[0,0,1]}");
+            "scene.json: $.lights: expected an array, got an object of 1 key");
   EXPECT_EQ(error_of(with(R"(, "image": {"background": "#ff880"})")),
             "scene.json: $.image.background: expected an sRGB color \"#rrggbb\", got \"#ff880\"");
   EXPECT_EQ(error_of(with(R"(, "image": {"background": 16777215})")),
@@ -269,19 +269,19 @@ TEST(SceneJson, OutOfRangeValues) {
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "sas", "probe_radius_A": -1.4}])")),
             "scene.json: $.representations[0].probe_radius_A: must be between 0 and 100 A, got -1.4");
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "spacefill", "radius_scale": 0}])")),
-            "scene.json: $.representations[0].radius_scale: must be > 0, got 0");
+            "scene.json: $.representations[0].radius_scale: must be in (0, 10], got 0");
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "sticks", "stick_radius_A": -0.2}])")),
-            "scene.json: $.representations[0].stick_radius_A: must be > 0, got -0.2");
+            "scene.json: $.representations[0].stick_radius_A: must be in (0, 10] A, got -0.2");
   EXPECT_EQ(error_of(with(R"(, "render": {"spp": 0})")),
             "scene.json: $.render.spp: must be an integer in 1..2147483647, got 0");
   EXPECT_EQ(error_of(with(R"(, "render": {"target_error": -0.5})")),
-            "scene.json: $.render.target_error: must be >= 0, got -0.5");
+            "scene.json: $.render.target_error: must be in [0, 1], got -0.5");
   EXPECT_EQ(error_of(with(R"(, "camera": {"fov_deg": 180})")),
-            "scene.json: $.camera.fov_deg: must be in (0, 180) degrees, got 180");
+            "scene.json: $.camera.fov_deg: must be in [0.01, 179] degrees, got 180");
   EXPECT_EQ(error_of(with(R"(, "camera": {"fov_deg": 0})")),
-            "scene.json: $.camera.fov_deg: must be in (0, 180) degrees, got 0");
+            "scene.json: $.camera.fov_deg: must be in [0.01, 179] degrees, got 0");
   EXPECT_EQ(error_of(with(R"(, "ao": {"max_distance_A": 0})")),
-            "scene.json: $.ao.max_distance_A: must be > 0, got 0");
+            "scene.json: $.ao.max_distance_A: must be in (0, 1000000000] A, got 0");
   EXPECT_EQ(error_of(with(R"(, "lights": [{"direction": [0, 0, 0]}])")),
             "scene.json: $.lights[0].direction: must not be the zero vector");
   EXPECT_EQ(error_of(R"({"structures": [{"path": "a.pdb", "model": 0}]})"),
@@ -416,7 +416,7 @@ TEST(SceneJson, RelativePathsResolveAgainstTheSceneFolder) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              dir + "/missing.json: cannot read scene file: No such file or directory");
+              dir + "/missing.json: no such file");
   }
   std::filesystem::remove_all(dir);
 }

@@ -39,12 +39,14 @@ static std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-CommandResult run_ocular(const std::string& args, const std::string& cwd) {
+namespace {
+
+CommandResult run_command(const std::string& prefix, const std::string& args, const std::string& cwd) {
   std::string dir = make_temp_dir("cmd");
   std::string out = dir + "/stdout", err = dir + "/stderr";
   std::string cmd;
   if (!cwd.empty()) cmd = "cd '" + cwd + "' && ";
-  cmd += "'" + ocular_binary() + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+  cmd += prefix + "'" + ocular_binary() + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
   int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -52,6 +54,14 @@ CommandResult run_ocular(const std::string& args, const std::string& cwd) {
   r.err = slurp(err);
   std::filesystem::remove_all(dir);
   return r;
+}
+
+}  // namespace
+
+CommandResult run_ocular(const std::string& args, const std::string& cwd) { return run_command("", args, cwd); }
+
+CommandResult run_ocular_with_timeout(const std::string& args, const std::string& cwd, int seconds) {
+  return run_command("timeout " + std::to_string(seconds) + " ", args, cwd);
 }
 
 bool file_exists(const std::string& path) { return std::filesystem::exists(path); }

@@ -20,6 +20,8 @@ struct CommandResult {
 };
 // Runs `ocular_binary() + " " + args` through /bin/sh in `cwd` (empty: current folder).
 CommandResult run_ocular(const std::string& args, const std::string& cwd = "");
+// The same under `timeout`: a run longer than `seconds` is killed (exit code 124).
+CommandResult run_ocular_with_timeout(const std::string& args, const std::string& cwd, int seconds = 120);
 
 bool file_exists(const std::string& path);
 void write_file(const std::string& path, const std::string& text);

@@ -1,3 +1,5 @@
+#include "common/base/interrupt_cleanup.h"
+#include "common/base/temporary_folder.h"
 #include "validate/areas/freesasa_peer.h"
 
 #include <unistd.h>
@@ -19,7 +21,7 @@ namespace {
 using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-bool have_freesasa() { return std::system("command -v freesasa >/dev/null 2>&1") == 0; }
+bool have_freesasa() { return run_shell_command("command -v freesasa >/dev/null 2>&1") == 0; }
 
 // The atoms as a PDB file FreeSASA reads with --radius-from-occupancy.
 void write_peer_pdb(const std::string& path, const std::vector<Vec3d>& c, const std::vector<double>& r,
@@ -43,9 +45,8 @@ Json freesasa_area(const std::vector<Vec3d>& c, const std::vector<double>& r_rou
     *note = "freesasa is not installed (Debian package freesasa)";
     return nullptr;
   }
-  const std::string dir =
-      (std::filesystem::temp_directory_path() / ("ocular-freesasa-" + std::to_string(getpid()))).string();
-  std::filesystem::create_directories(dir);
+  const TemporaryFolder scratch("ocular-freesasa");
+  const std::string& dir = scratch.path();
   const std::string pdb = dir + "/atoms.pdb", json = dir + "/out.json";
   write_peer_pdb(pdb, c, r_rounded, el);
   // FreeSASA 2.1.2 refuses --probe-radius=0 ("probe radius must be 0 or larger"): the
@@ -57,7 +58,7 @@ Json freesasa_area(const std::vector<Vec3d>& c, const std::vector<double>& r_rou
                 "--hydrogen --format=json --depth=structure --output='%s' '%s' >/dev/null 2>&1",
                 slices, probe, json.c_str(), pdb.c_str());
   const auto t0 = Clock::now();
-  const int rc = std::system(cmd);
+  const int rc = run_shell_command(cmd);
   const double t = std::chrono::duration<double>(Clock::now() - t0).count();
   Json out = nullptr;
   if (rc == 0) {
@@ -73,8 +74,6 @@ Json freesasa_area(const std::vector<Vec3d>& c, const std::vector<double>& r_rou
   } else {
     *note = "freesasa failed (exit " + std::to_string(rc) + ")";
   }
-  std::error_code ec;
-  std::filesystem::remove_all(dir, ec);
   return out;
 }
 

@@ -1,3 +1,5 @@
+#include "common/base/interrupt_cleanup.h"
+#include "common/base/temporary_folder.h"
 #include "validate/areas/pymol_peer.h"
 
 #include <unistd.h>
@@ -16,7 +18,7 @@ namespace ocular::validate {
 
 namespace {
 
-bool runs(const std::string& cmd) { return std::system((cmd + " >/dev/null 2>&1").c_str()) == 0; }
+bool runs(const std::string& cmd) { return run_shell_command(cmd + " >/dev/null 2>&1") == 0; }
 
 }  // namespace
 
@@ -44,8 +46,8 @@ PymolSesResult pymol_ses_area(const std::vector<Vec3d>& c, const std::vector<dou
     return res;
   }
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("ocular-pymol-" + std::to_string(getpid()));
-  fs::create_directories(dir);
+  const TemporaryFolder scratch("ocular-pymol");
+  const fs::path dir = scratch.path();
   const std::string pdb = (dir / "atoms.pdb").string(), radii = (dir / "radii.txt").string(),
                     spy = (dir / "pymol_ses.py").string(), out = (dir / "out.json").string();
   {
@@ -68,7 +70,7 @@ PymolSesResult pymol_ses_area(const std::vector<Vec3d>& c, const std::vector<dou
   char cmd[2048];
   std::snprintf(cmd, sizeof cmd, "%s '%s' '%s' '%s' %.9g %d > '%s' 2>/dev/null", py.c_str(), spy.c_str(), pdb.c_str(),
                 radii.c_str(), probe, quality, out.c_str());
-  const int rc = std::system(cmd);
+  const int rc = run_shell_command(cmd);
   try {
     std::ifstream in(out);
     const std::string text(std::istreambuf_iterator<char>(in), {});
@@ -90,8 +92,6 @@ PymolSesResult pymol_ses_area(const std::vector<Vec3d>& c, const std::vector<dou
   } catch (const std::exception& e) {
     res.note = std::string("cannot read PyMOL's output (exit ") + std::to_string(rc) + "): " + e.what();
   }
-  std::error_code ec;
-  fs::remove_all(dir, ec);
   return res;
 }
 
