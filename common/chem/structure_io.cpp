@@ -97,6 +97,7 @@ std::string gunzip(const std::string& in, const std::string& name) {
   zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
   zs.avail_in = static_cast<uInt>(in.size());
   char buf[1 << 16];
+  bool leading_blank = true;
   for (;;) {
     zs.next_out = reinterpret_cast<Bytef*>(buf);
     zs.avail_out = sizeof(buf);
@@ -114,6 +115,15 @@ std::string gunzip(const std::string& in, const std::string& name) {
       throw;
     }
     out.append(buf, got);
+    // A bomb of blanks: no structure starts with 16 MiB of whitespace.
+    if (leading_blank && std::all_of(buf, buf + got, [](char c) { return std::isspace(static_cast<unsigned char>(c)); })) {
+      if (out.size() > (size_t(16) << 20)) {
+        inflateEnd(&zs);
+        fail(name, "empty file (the first 16 MiB after gzip decompression are blank)");
+      }
+    } else {
+      leading_blank = false;
+    }
     if (ret == Z_STREAM_END) {
       if (zs.avail_in == 0) break;
       // Another gzip member follows (or trailing garbage: then the magic is missing).

@@ -8,7 +8,7 @@
 // folder (the working directory), {root} the source tree, {ocular} the binary. A file's
 // content is a string or a generator: {"hex": "..."}, {"repeat": s, "count": n},
 // {"text": s}, each with an optional "prefix" and "then" (the next piece);
-// {"gzip_zeros": n} (gzip of n zero bytes); {"gzip_truncated_pdb": text} (its gzip cut
+// {"gzip_zeros": n} and {"gzip_blanks": n} (gzip of n zero bytes or spaces); {"gzip_truncated_pdb": text} (its gzip cut
 // in half).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -76,6 +76,7 @@ std::string generate(const Json& g, const std::string& dir) {
     for (size_t i = 0; i < n; ++i) s += unit;
   }
   if (g.contains("gzip_zeros")) s += gzip(std::string(g["gzip_zeros"].get<size_t>(), '\0'));
+  if (g.contains("gzip_blanks")) s += gzip(std::string(g["gzip_blanks"].get<size_t>(), ' '));
   if (g.contains("gzip_truncated_pdb")) {
     const std::string z = gzip(g["gzip_truncated_pdb"].get<std::string>());
     s += z.substr(0, z.size() / 2);
