@@ -24,6 +24,7 @@
 #include "common/base/error.h"
 #include "common/base/input_file.h"
 #include "common/base/resource_limits.h"
+#include "common/base/text.h"
 
 namespace ocular {
 namespace {
@@ -179,6 +180,41 @@ void for_each_line(const std::string& text, Fn&& fn) {
     if (!fn(++line_no, q, len)) return;
     q = e + 1;
   }
+}
+
+// gemmi 0.5.7 reads the SSBOND/LINK distance (columns 74-78) from a line that is only
+// longer than 73 characters, and its number parser then reads up to three bytes past the
+// line (a heap overflow, found by fuzzing): such lines are padded to 80 columns first.
+void pad_connection_records(std::string& text) {
+  auto needs_pad = [](const char* p, size_t len) {
+    // gemmi tells records by their first four letters, in any case.
+    return len > 73 && len < 80 && (starts_with_ci(p, p + len, "SSBO") || starts_with_ci(p, p + len, "LINK"));
+  };
+  bool any = false;
+  for (size_t at = 0; at < text.size() && !any;) {
+    size_t nl = text.find('\n', at);
+    if (nl == std::string::npos) nl = text.size();
+    size_t len = nl - at;
+    if (len > 0 && text[at + len - 1] == '\r') --len;
+    any = needs_pad(text.data() + at, len);
+    at = nl + 1;
+  }
+  if (!any) return;
+  std::string out;
+  out.reserve(text.size() + 1024);
+  for (size_t at = 0; at < text.size();) {
+    size_t nl = text.find('\n', at);
+    if (nl == std::string::npos) nl = text.size();
+    size_t len = nl - at;
+    const bool cr = len > 0 && text[at + len - 1] == '\r';
+    if (cr) --len;
+    out.append(text, at, len);
+    if (needs_pad(text.data() + at, len)) out.append(80 - len, ' ');
+    if (cr) out += '\r';
+    if (nl < text.size()) out += '\n';
+    at = nl + 1;
+  }
+  text.swap(out);
 }
 
 bool is_atom_record(const char* line, size_t len) {
@@ -484,6 +520,22 @@ void check_atom_site_tags(const gemmi::cif::Block& block, const std::string& nam
   }
   if (present > 0 && !missing.empty())
     fail(name, "no atoms read: the _atom_site table lacks " + missing);
+  // gemmi reads these with an int parser that overflows silently past 10 digits (found
+  // by fuzzing): a value it would wrap is refused instead of becoming a wrong number.
+  for (const char* tag : {"auth_seq_id", "label_seq_id", "pdbx_PDB_model_num"}) {
+    gemmi::cif::Table t = const_cast<gemmi::cif::Block&>(block).find("_atom_site.", {tag});
+    if (!t.ok()) continue;
+    for (size_t r = 0; r < t.length(); ++r) {
+      const std::string& v = t[r][0];
+      if (v == "." || v == "?") continue;
+      size_t i = (v[0] == '-' || v[0] == '+') ? 1 : 0, digits = 0;
+      bool ok = i < v.size();
+      for (; i < v.size(); ++i) ok = ok && std::isdigit(static_cast<unsigned char>(v[i])) && ++digits <= 9;
+      if (!ok)
+        fail(name, "_atom_site." + std::string(tag) + " of atom " + std::to_string(r + 1) + " is '" + shorten(v, 20) +
+                       "': expected an integer of at most 9 digits");
+    }
+  }
 }
 
 Structure parse_text(std::string text, const std::string& name, const LoadOptions& opt,
@@ -506,6 +558,7 @@ Structure parse_text(std::string text, const std::string& name, const LoadOption
       if (text.back() != '\n') text += '\n';
       bool legacy = is_legacy_pdb(text);
       check_pdb_lines(text, name, legacy ? 72 : 120);
+      pad_connection_records(text);
       gemmi::PdbReadOptions po;
       if (legacy) po.max_line_length = 72;  // columns 73-80 hold ID + serial, not element
       gst = gemmi::read_pdb_string(text, name, po);

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 
@@ -167,6 +168,49 @@ uint8_t to_srgb8(float linear) {
   return uint8_t(std::floor(s * 255.0 + 0.5));
 }
 
+// Walks the EXR header's attributes (name, type, int32 size, value) before OpenEXR does:
+// OpenEXR allocates what a size claims, so a 100-byte file claiming a 1.8 GB attribute
+// would spend the memory (found by fuzzing). Every size must fit in the file.
+void check_exr_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const uint64_t file_size = fs::file_size(path, ec);
+  if (!in || ec) return;  // OpenImageIO reports it
+  unsigned char magic[8];
+  if (!in.read(reinterpret_cast<char*>(magic), 8)) return;
+  if (!(magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01)) return;  // not EXR
+  const bool multipart = (magic[5] & 0x10) != 0;
+  auto read_word = [&](std::string* w) {
+    w->clear();
+    for (char c; in.get(c);) {
+      if (c == '\0') return true;
+      if (w->size() >= 255) return false;
+      *w += c;
+    }
+    return false;
+  };
+  auto bad = [&](const std::string& why) { throw InputError(path + ": corrupt EXR header: " + why); };
+  for (int parts = 0, attributes = 0; parts < 4096; ++parts) {
+    for (;;) {
+      std::string name, type;
+      if (!read_word(&name)) bad("an attribute name is not terminated");
+      if (name.empty()) break;  // end of this header
+      if (++attributes > 100000) bad("too many attributes");
+      if (!read_word(&type)) bad("attribute \"" + shorten(name, 40) + "\" has no type");
+      unsigned char sz[4];
+      if (!in.read(reinterpret_cast<char*>(sz), 4)) bad("attribute \"" + shorten(name, 40) + "\" is truncated");
+      const int64_t size = int32_t(uint32_t(sz[0]) | uint32_t(sz[1]) << 8 | uint32_t(sz[2]) << 16 | uint32_t(sz[3]) << 24);
+      const int64_t left = int64_t(file_size) - int64_t(in.tellg());
+      if (size < 0 || size > left)
+        bad("attribute \"" + shorten(name, 40) + "\" claims " + std::to_string(size) + " bytes, " +
+            std::to_string(left) + " remain in the file");
+      in.seekg(size, std::ios::cur);
+    }
+    if (!multipart) return;
+    if (in.peek() == 0) return;  // the empty header that ends a multi-part list
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> exr_channel_names(const Frame& frame) {
@@ -245,6 +289,7 @@ Frame read_exr(const std::string& path) {
     const uintmax_t size = fs::file_size(path, ec);
     if (!ec && size > resource_limits().max_input_bytes) fail_input_too_large(path, double(size));
   }
+  check_exr_header(path);
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw InputError(path + ": cannot read image: " + shorten(OIIO::geterror(), 200));
   if (std::string(in->format_name()) != "openexr")

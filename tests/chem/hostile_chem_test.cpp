@@ -96,5 +96,32 @@ TEST(HostileStructure, AOneResidueMmcifChainIsProteinNotHetero) {
   EXPECT_EQ(evaluate_selection(s, "not hetero and not hydrogen"), (std::vector<uint8_t>{1, 1, 1, 1}));
 }
 
+TEST(HostileStructure, ShortConnectionRecordsAreReadSafely) {
+  // Found by fuzzing (a heap overflow read in gemmi under ASan): SSBOND/LINK lines of
+  // 74-79 characters. Padded to 80 columns before gemmi reads them.
+  std::string ssbond = "SSBOND   1 CYS A    3    CYS A   40                          1555   1555 ";
+  ssbond.resize(74, ' ');
+  std::string link = "LINK         O   GLY A   1                 N   ALA A   2     1555   1555  ";
+  link.resize(75, ' ');
+  const Structure s = load_structure_from_memory(ssbond + "\n" + link + "\n" + kTwoResidues, "c.pdb");
+  EXPECT_EQ(s.atom_count(), 5u);
+}
+
+TEST(HostileStructure, MmcifIntegersGemmiWouldWrapAreRefused) {
+  const std::string cif =
+      "data_x\nloop_\n_atom_site.group_PDB\n_atom_site.id\n_atom_site.type_symbol\n_atom_site.label_atom_id\n"
+      "_atom_site.label_alt_id\n_atom_site.label_comp_id\n_atom_site.label_asym_id\n_atom_site.label_seq_id\n"
+      "_atom_site.auth_seq_id\n_atom_site.occupancy\n_atom_site.B_iso_or_equiv\n_atom_site.Cartn_x\n"
+      "_atom_site.Cartn_y\n_atom_site.Cartn_z\n"
+      "ATOM 1 N N . GLY A 1 2222222222 1.0 10.0 0.000 0.000 0.000\n";
+  try {
+    load_structure_from_memory(cif, "w.cif");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("w.cif: _atom_site.auth_seq_id of atom 1 is '2222222222'"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace ocular

@@ -94,5 +94,23 @@ TEST(ReadExr, TruncatedFilesAreInputErrors) {
   fs::remove_all(dir);
 }
 
+TEST(ReadExr, AttributeSizesBeyondTheFileAreRefusedBeforeOpenExrAllocatesThem) {
+  // Found by fuzzing: a 15-byte file declaring a 1.7 GB attribute made OpenEXR allocate it.
+  const std::string dir = test::make_temp_dir("read_exr_header");
+  const std::string tiny("\x76\x2f\x31\x01\x02\x00\x00\x00" "e\0\0" "\x00\x00\x6e\x67", 15);
+  test::write_file(dir + "/t.exr", tiny);
+  try {
+    read_exr(dir + "/t.exr");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("corrupt EXR header: attribute \"e\" claims 1735262208 bytes"),
+              std::string::npos)
+        << e.what();
+  }
+  write_exr(small_frame(0.5f), dir + "/a.exr");
+  EXPECT_NO_THROW(read_exr(dir + "/a.exr"));  // a real header passes the walk
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ocular
