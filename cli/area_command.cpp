@@ -29,6 +29,7 @@
 
 #include "cli/cli_util.h"
 #include "cli/commands.h"
+#include "common/base/atomic_file.h"
 #include "common/base/error.h"
 #include "common/base/mesh_io.h"
 #include "common/chem/protor_radii.h"
@@ -145,6 +146,9 @@ int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
   if (!(spacing > 0) || !std::isfinite(spacing)) throw InputError("--spacing must be > 0 A");
   if (!(scale > 0) || !std::isfinite(scale)) throw InputError("--radius-scale must be > 0");
   if (!std::isfinite(args.isovalue.value_or(0.5))) throw InputError("--isovalue must be a finite number");
+  // An export that cannot be written fails now, not after the surface is computed.
+  for (const std::string& out : {args.export_mesh, args.export_vdb})
+    if (!out.empty()) AtomicFile probe(out);
   const Scene scene = area_scene(args, ReprType::Gaussian, radii_set, 0.0);
   validate::MeasureOptions mo;
   mo.mesh_vdb = args.mesher == "vdb" || args.mesher == "both";

@@ -301,6 +301,8 @@ for name, args, words in [("surface", "--surface cartoon", ["--surface"]), ("pro
                           ("isovalue-nan", "--surface gaussian --isovalue nan", ["--isovalue"]),
                           ("mesher", "--surface gaussian --mesher marching", ["--mesher"]),
                           ("export-txt", "--surface gaussian --export-mesh {dir}/m.txt", ["--export-mesh"]),
+                          ("export-proc", "--surface gaussian --export-mesh /proc/ocular-m.ply", ["/proc/ocular-m.ply", "cannot create"]),
+                          ("export-vdb-folder", "--surface gaussian --export-vdb {dir}", ["is a folder"]),
                           ("spacing-not-gaussian", "--spacing 1", ["--spacing"]),
                           ("ses-probe-huge", "--surface ses --probe 500", ["--probe"]),
                           ("threads-neg", "--threads -3", ["--threads"])]:
