@@ -33,6 +33,14 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(Threads REQUIRED)
 
+# libFuzzer targets (tests/fuzz/README.md): with OCULAR_FUZZ=ON (clang only) the tree
+# holds only the common libraries and the fuzz targets, all built with sanitizers.
+option(OCULAR_FUZZ "Build only the common libraries and the libFuzzer targets (clang)" OFF)
+if(OCULAR_FUZZ)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/OcularFuzz.cmake)
+  return()
+endif()
+
 add_subdirectory(common)
 add_subdirectory(cpu_ref)
 if(OCULAR_WITH_RT)

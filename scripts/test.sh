@@ -25,3 +25,8 @@ if [ "${OCULAR_SKIP_SANITIZER:-0}" != "1" ]; then
   ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs" -L fast
 fi
+# libFuzzer targets (tests/fuzz/README.md): clang, only the common libraries, a few seconds
+# of fuzzing per target over its seeds and regression inputs; any finding fails.
+cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DOCULAR_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake --build build-fuzz -j"$jobs"
+ctest --test-dir build-fuzz -L fuzz --output-on-failure -j"$jobs"

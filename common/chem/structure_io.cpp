@@ -182,13 +182,14 @@ void for_each_line(const std::string& text, Fn&& fn) {
   }
 }
 
-// gemmi 0.5.7 reads the SSBOND/LINK distance (columns 74-78) from a line that is only
-// longer than 73 characters, and its number parser then reads up to three bytes past the
+// gemmi 0.5.7 reads the SSBOND/LINK distance (columns 74-78) from a line of 73 or more
+// characters, and its number parser then reads up to three bytes past the
 // line (a heap overflow, found by fuzzing): such lines are padded to 80 columns first.
 void pad_connection_records(std::string& text) {
   auto needs_pad = [](const char* p, size_t len) {
     // gemmi tells records by their first four letters, in any case.
-    return len > 73 && len < 80 && (starts_with_ci(p, p + len, "SSBO") || starts_with_ci(p, p + len, "LINK"));
+    // gemmi keeps the newline in the line, so 73 characters already pass its `length() > 73`.
+    return len > 72 && len < 80 && (starts_with_ci(p, p + len, "SSBO") || starts_with_ci(p, p + len, "LINK"));
   };
   bool any = false;
   for (size_t at = 0; at < text.size() && !any;) {
@@ -508,6 +509,38 @@ Structure convert(const gemmi::Model& model, const std::string& name) {
 }
 
 // gemmi silently reads no atoms when a tag it requires is missing: say which.
+// gemmi reads integers (residue numbers, serials, counts, in _atom_site, _struct_conn,
+// _struct_conf and more) with an int parser that overflows silently (found by fuzzing): a
+// whole number beyond the int range anywhere in the block is refused instead of becoming
+// a wrong number. Real files hold none (ids and counts stay far below 2^31).
+void check_cif_integers(const gemmi::cif::Block& block, const std::string& name) {
+  auto check = [&](const std::string& tag, const std::string& v, int line, size_t row) {
+    // gemmi's parser takes the leading digits of a value, whatever follows them.
+    size_t i = (!v.empty() && (v[0] == '-' || v[0] == '+')) ? 1 : 0;
+    size_t end = i;
+    while (end < v.size() && std::isdigit(static_cast<unsigned char>(v[end]))) ++end;
+    if (end - i < 10) return;
+    size_t first = i;
+    while (first + 1 < end && v[first] == '0') ++first;
+    const std::string digits = v.substr(first, end - first);
+    if (digits.size() < 10 || (digits.size() == 10 && digits <= "2147483647")) return;
+    const std::string msg = tag + (row > 0 ? " (row " + std::to_string(row) + ")" : "") + " is '" + shorten(v, 24) +
+                            "': a number beyond the 32-bit integer range";
+    if (line > 0) throw InputError(name, line, msg);
+    fail(name, msg);
+  };
+  for (const gemmi::cif::Item& item : block.items) {
+    if (item.type == gemmi::cif::ItemType::Pair) {
+      check(item.pair[0], item.pair[1], item.line_number, 0);
+    } else if (item.type == gemmi::cif::ItemType::Loop) {
+      const gemmi::cif::Loop& loop = item.loop;
+      const size_t w = loop.tags.size();
+      for (size_t k = 0; w > 0 && k < loop.values.size(); ++k)
+        check(loop.tags[k % w], loop.values[k], item.line_number, k / w + 1);
+    }
+  }
+}
+
 void check_atom_site_tags(const gemmi::cif::Block& block, const std::string& name) {
   static const char* const kRequired[] = {"id", "type_symbol", "label_alt_id", "label_asym_id",
                                           "Cartn_x", "Cartn_y", "Cartn_z", "occupancy",
@@ -520,22 +553,7 @@ void check_atom_site_tags(const gemmi::cif::Block& block, const std::string& nam
   }
   if (present > 0 && !missing.empty())
     fail(name, "no atoms read: the _atom_site table lacks " + missing);
-  // gemmi reads these with an int parser that overflows silently past 10 digits (found
-  // by fuzzing): a value it would wrap is refused instead of becoming a wrong number.
-  for (const char* tag : {"auth_seq_id", "label_seq_id", "pdbx_PDB_model_num"}) {
-    gemmi::cif::Table t = const_cast<gemmi::cif::Block&>(block).find("_atom_site.", {tag});
-    if (!t.ok()) continue;
-    for (size_t r = 0; r < t.length(); ++r) {
-      const std::string& v = t[r][0];
-      if (v == "." || v == "?") continue;
-      size_t i = (v[0] == '-' || v[0] == '+') ? 1 : 0, digits = 0;
-      bool ok = i < v.size();
-      for (; i < v.size(); ++i) ok = ok && std::isdigit(static_cast<unsigned char>(v[i])) && ++digits <= 9;
-      if (!ok)
-        fail(name, "_atom_site." + std::string(tag) + " of atom " + std::to_string(r + 1) + " is '" + shorten(v, 20) +
-                       "': expected an integer of at most 9 digits");
-    }
-  }
+  check_cif_integers(block, name);
 }
 
 Structure parse_text(std::string text, const std::string& name, const LoadOptions& opt,

@@ -168,6 +168,50 @@ uint8_t to_srgb8(float linear) {
   return uint8_t(std::floor(s * 255.0 + 0.5));
 }
 
+// OpenEXR reads most attribute types by their own layout, not by the declared size: a
+// size that disagrees would put its reader and ours out of step (found by fuzzing: a
+// chlist read past its declared end, then a "1.6 GB" attribute). Checks the value of
+// `type` against `size` and leaves `in` after the value.
+template <typename Bad>
+void check_exr_attribute(std::ifstream& in, const std::string& name, const std::string& type, int64_t size, Bad bad) {
+  static const std::map<std::string, int64_t> fixed = {
+      {"int", 4},      {"float", 4},      {"double", 8},     {"box2i", 16},        {"box2f", 16},
+      {"v2i", 8},      {"v2f", 8},        {"v2d", 16},       {"v3i", 12},          {"v3f", 12},
+      {"v3d", 24},     {"m33f", 36},      {"m33d", 72},      {"m44f", 64},         {"m44d", 128},
+      {"compression", 1}, {"lineOrder", 1}, {"envmap", 1},    {"deepImageState", 1}, {"chromaticities", 32},
+      {"tiledesc", 9}, {"rational", 8},   {"timecode", 8},   {"keycode", 28}};
+  const std::string what = "attribute \"" + shorten(name, 40) + "\" of type " + shorten(type, 20);
+  auto f = fixed.find(type);
+  if (f != fixed.end() && f->second != size)
+    bad(what + " has size " + std::to_string(size) + ", expected " + std::to_string(f->second));
+  if (type == "chlist" || type == "preview") {
+    std::string v(size_t(size), '\0');
+    if (!in.read(v.data(), size)) bad(what + " is truncated");
+    if (type == "preview") {
+      if (size < 8) bad(what + " is shorter than its dimensions");
+      auto u32 = [&](size_t at) {
+        return uint64_t(uint8_t(v[at])) | uint64_t(uint8_t(v[at + 1])) << 8 | uint64_t(uint8_t(v[at + 2])) << 16 |
+               uint64_t(uint8_t(v[at + 3])) << 24;
+      };
+      if (8 + 4 * u32(0) * u32(4) != uint64_t(size)) bad(what + " does not hold its width x height pixels");
+      return;
+    }
+    // chlist: (name NUL, 16 bytes)* NUL, ending exactly at the declared size.
+    size_t at = 0;
+    for (;;) {
+      const size_t nul = v.find('\0', at);
+      if (nul == std::string::npos) bad(what + " is not terminated");
+      if (nul == at) {
+        if (nul + 1 != v.size()) bad(what + " ends before its declared size");
+        return;
+      }
+      at = nul + 1 + 16;
+      if (at > v.size()) bad(what + " is truncated");
+    }
+  }
+  in.seekg(size, std::ios::cur);
+}
+
 // Walks the EXR header's attributes (name, type, int32 size, value) before OpenEXR does:
 // OpenEXR allocates what a size claims, so a 100-byte file claiming a 1.8 GB attribute
 // would spend the memory (found by fuzzing). Every size must fit in the file.
@@ -204,7 +248,7 @@ void check_exr_header(const std::string& path) {
       if (size < 0 || size > left)
         bad("attribute \"" + shorten(name, 40) + "\" claims " + std::to_string(size) + " bytes, " +
             std::to_string(left) + " remain in the file");
-      in.seekg(size, std::ios::cur);
+      check_exr_attribute(in, name, type, size, bad);
     }
     if (!multipart) return;
     if (in.peek() == 0) return;  // the empty header that ends a multi-part list

@@ -98,9 +98,9 @@ TEST(HostileStructure, AOneResidueMmcifChainIsProteinNotHetero) {
 
 TEST(HostileStructure, ShortConnectionRecordsAreReadSafely) {
   // Found by fuzzing (a heap overflow read in gemmi under ASan): SSBOND/LINK lines of
-  // 74-79 characters. Padded to 80 columns before gemmi reads them.
+  // 73-79 characters. Padded to 80 columns before gemmi reads them.
   std::string ssbond = "SSBOND   1 CYS A    3    CYS A   40                          1555   1555 ";
-  ssbond.resize(74, ' ');
+  ssbond.resize(73, ' ');
   std::string link = "LINK         O   GLY A   1                 N   ALA A   2     1555   1555  ";
   link.resize(75, ' ');
   const Structure s = load_structure_from_memory(ssbond + "\n" + link + "\n" + kTwoResidues, "c.pdb");
@@ -118,7 +118,8 @@ TEST(HostileStructure, MmcifIntegersGemmiWouldWrapAreRefused) {
     load_structure_from_memory(cif, "w.cif");
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("w.cif: _atom_site.auth_seq_id of atom 1 is '2222222222'"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("_atom_site.auth_seq_id (row 1) is '2222222222': a number beyond"),
+              std::string::npos)
         << e.what();
   }
 }
