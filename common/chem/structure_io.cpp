@@ -186,18 +186,16 @@ void for_each_line(const std::string& text, Fn&& fn) {
 // characters, and its number parser then reads up to three bytes past the
 // line (a heap overflow, found by fuzzing): such lines are padded to 80 columns first.
 void pad_connection_records(std::string& text) {
+  // `len` counts a '\r' before the newline: gemmi keeps it in the line too.
   auto needs_pad = [](const char* p, size_t len) {
     // gemmi tells records by their first four letters, in any case.
-    // gemmi keeps the newline in the line, so 73 characters already pass its `length() > 73`.
     return len > 72 && len < 80 && (starts_with_ci(p, p + len, "SSBO") || starts_with_ci(p, p + len, "LINK"));
   };
   bool any = false;
   for (size_t at = 0; at < text.size() && !any;) {
     size_t nl = text.find('\n', at);
     if (nl == std::string::npos) nl = text.size();
-    size_t len = nl - at;
-    if (len > 0 && text[at + len - 1] == '\r') --len;
-    any = needs_pad(text.data() + at, len);
+    any = needs_pad(text.data() + at, nl - at);
     at = nl + 1;
   }
   if (!any) return;
@@ -206,11 +204,11 @@ void pad_connection_records(std::string& text) {
   for (size_t at = 0; at < text.size();) {
     size_t nl = text.find('\n', at);
     if (nl == std::string::npos) nl = text.size();
-    size_t len = nl - at;
+    const size_t len = nl - at;
     const bool cr = len > 0 && text[at + len - 1] == '\r';
-    if (cr) --len;
-    out.append(text, at, len);
-    if (needs_pad(text.data() + at, len)) out.append(80 - len, ' ');
+    const size_t content = cr ? len - 1 : len;
+    out.append(text, at, content);
+    if (needs_pad(text.data() + at, len)) out.append(80 - content, ' ');
     if (cr) out += '\r';
     if (nl < text.size()) out += '\n';
     at = nl + 1;

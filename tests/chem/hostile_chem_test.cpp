@@ -105,6 +105,9 @@ TEST(HostileStructure, ShortConnectionRecordsAreReadSafely) {
   link.resize(75, ' ');
   const Structure s = load_structure_from_memory(ssbond + "\n" + link + "\n" + kTwoResidues, "c.pdb");
   EXPECT_EQ(s.atom_count(), 5u);
+  // gemmi counts a carriage return in the line's length: 72 characters + '\r' is enough.
+  std::string crlf = ssbond.substr(0, 72) + "\r";
+  EXPECT_EQ(load_structure_from_memory(crlf + "\n" + kTwoResidues, "d.pdb").atom_count(), 5u);
 }
 
 TEST(HostileStructure, MmcifIntegersGemmiWouldWrapAreRefused) {
