@@ -345,6 +345,18 @@ Frame read_exr(const std::string& path) {
   for (int c = 0; c < spec.nchannels; ++c) index[spec.channelnames[size_t(c)]] = c;
   const int nch = spec.nchannels;
   if (spec.width <= 0 || spec.height <= 0 || nch <= 0) throw InputError(path + ": empty image");
+  // Pixels a small file cannot hold (found by fuzzing: 3.7 Mpx x 12 channels declared by
+  // a few kB) are refused before they are allocated and zero-filled: no EXR compression
+  // packs more than ~1000:1 (deflate's limit), so 4096:1 is generous.
+  {
+    std::error_code ec;
+    const double file_bytes = double(fs::file_size(path, ec));
+    const double pixel_bytes = 4.0 * double(spec.width) * double(spec.height) * double(nch);
+    if (!ec && pixel_bytes > std::max(4096.0 * file_bytes, 64.0 * 1024 * 1024))
+      throw InputError(path + ": declares " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " x " +
+                       std::to_string(nch) + " channels (" + format_bytes(pixel_bytes) + ") in a file of " +
+                       format_bytes(file_bytes) + ": more than any EXR compression holds (truncated or corrupt)");
+  }
   // The pixels as read, the planes, and the caller's copies: about three times the floats.
   check_memory(3.0 * 4.0 * double(spec.width) * double(spec.height) * double(nch),
                path + ": reading a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " EXR of " +

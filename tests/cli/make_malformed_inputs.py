@@ -317,6 +317,13 @@ case("compare/truncated", "compare {dir}/a.exr {dir}/t.exr", 1, ["t.exr"], setup
 case("compare/png-not-exr", "compare {dir}/a.png {dir}/a.png", 1, ["a.png", "not an OpenEXR"], setup=MAKE)
 case("compare/size-mismatch", "compare {dir}/a.exr {dir}/b.exr", 1, ["8x8", "9x8"],
      setup=MAKE + " && {ocular} render --size 9x8 --spp 1 -q -o {dir}/b.exr")
+case("compare/declared-pixels-beyond-file", "compare {dir}/p.exr {dir}/p.exr", 1, ["p.exr", "more than any EXR compression"],
+     files={"p.exr": {"hex": open(os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                               "../fuzz/regressions/fuzz_exr/declared_pixels_beyond_file"), "rb").read().hex()}})
+for reg in ["openexr_untyped_attribute_size_1.7GB", "openexr_string_attribute_size_1.8GB", "openexr_chlist_size_mismatch"]:
+    case("compare/fuzz-" + reg.replace(".", "_"), "compare {dir}/f.exr {dir}/f.exr", 1, ["f.exr", "corrupt EXR header"],
+         files={"f.exr": {"hex": open(os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                   "../fuzz/regressions/fuzz_exr/" + reg), "rb").read().hex()}})
 case("compare/band", "compare {dir}/a.exr {dir}/a.exr --band -1", 1, ["--band"], setup=MAKE)
 case("compare/alpha", "compare {dir}/a.exr {dir}/a.exr --alpha 2", 1, ["--alpha"], setup=MAKE)
 case("compare/report-missing-folder", "compare {dir}/a.exr {dir}/a.exr --report {dir}/nope", 1, ["--report", "no such folder"], setup=MAKE)
