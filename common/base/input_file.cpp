@@ -3,7 +3,6 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -12,10 +11,10 @@
 
 namespace ocular {
 
-void check_text(const std::string& bytes, const std::string& name, const std::string& what, size_t offset) {
-  const void* nul = std::memchr(bytes.data(), '\0', bytes.size());
+void check_text(const char* data, size_t size, const std::string& name, const std::string& what, size_t offset) {
+  const void* nul = std::memchr(data, '\0', size);
   if (!nul) return;
-  const size_t at = offset + size_t(static_cast<const char*>(nul) - bytes.data());
+  const size_t at = offset + size_t(static_cast<const char*>(nul) - data);
   throw InputError(name + ": binary data (a NUL byte at offset " + std::to_string(at) + "), not a " + what);
 }
 
@@ -34,16 +33,17 @@ std::string read_input_file(const std::string& path, const std::string& what, In
   if (!f) throw InputError(path + ": cannot read " + what + ": " + std::strerror(errno));
   std::string bytes;
   char buf[1 << 16];
+  bool text = kind != InputKind::Binary;  // decided by the first block for TextOrGzip
   for (;;) {
     const size_t got = std::fread(buf, 1, sizeof buf, f.get());
     if (got > 0) {
       if (bytes.size() + got > limit) fail_input_too_large(path, double(bytes.size() + got));
-      const size_t at = bytes.size();
-      bytes.append(buf, got);
+      if (bytes.empty() && kind == InputKind::TextOrGzip && got >= 2 && static_cast<unsigned char>(buf[0]) == 0x1f &&
+          static_cast<unsigned char>(buf[1]) == 0x8b)
+        text = false;
       // Checked as it arrives: /dev/zero or a binary file stops at its first block.
-      const bool gzip = kind == InputKind::TextOrGzip && bytes.size() >= 2 &&
-                        static_cast<unsigned char>(bytes[0]) == 0x1f && static_cast<unsigned char>(bytes[1]) == 0x8b;
-      if (kind != InputKind::Binary && !gzip) check_text(std::string(buf, got), path, what, at);
+      if (text) check_text(buf, got, path, what, bytes.size());
+      bytes.append(buf, got);
     }
     if (got < sizeof buf) {
       if (std::ferror(f.get())) throw InputError(path + ": cannot read " + what + ": " + std::strerror(errno));

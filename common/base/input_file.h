@@ -14,8 +14,9 @@ enum class InputKind { Text, TextOrGzip, Binary };
 // `what` names the kind of file in messages ("scene file", "radius table").
 std::string read_input_file(const std::string& path, const std::string& what, InputKind kind);
 
-// InputError "<name>: binary data (a NUL byte at offset N), not a <what>" if `bytes`
-// holds a NUL byte (no text format Ocular reads has one).
-void check_text(const std::string& bytes, const std::string& name, const std::string& what, size_t offset = 0);
+// InputError "<name>: binary data (a NUL byte at offset N), not a <what>" if
+// data[0, size) holds a NUL byte (no text format Ocular reads has one); `offset` is where
+// `data` starts in the file.
+void check_text(const char* data, size_t size, const std::string& name, const std::string& what, size_t offset = 0);
 
 }  // namespace ocular

@@ -110,7 +110,7 @@ std::string gunzip(const std::string& in, const std::string& name) {
     }
     try {
       // Checked as it inflates: a bomb of zeros stops at its first block.
-      check_text(std::string(buf, got), name, "structure file (after gzip decompression)", out.size());
+      check_text(buf, got, name, "structure file (after gzip decompression)", out.size());
     } catch (...) {
       inflateEnd(&zs);
       throw;
@@ -186,33 +186,22 @@ void for_each_line(const std::string& text, Fn&& fn) {
 // characters, and its number parser then reads up to three bytes past the
 // line (a heap overflow, found by fuzzing): such lines are padded to 80 columns first.
 void pad_connection_records(std::string& text) {
-  // `len` counts a '\r' before the newline: gemmi keeps it in the line too.
-  auto needs_pad = [](const char* p, size_t len) {
-    // gemmi tells records by their first four letters, in any case.
-    return len > 72 && len < 80 && (starts_with_ci(p, p + len, "SSBO") || starts_with_ci(p, p + len, "LINK"));
-  };
-  bool any = false;
-  for (size_t at = 0; at < text.size() && !any;) {
-    size_t nl = text.find('\n', at);
-    if (nl == std::string::npos) nl = text.size();
-    any = needs_pad(text.data() + at, nl - at);
-    at = nl + 1;
-  }
-  if (!any) return;
-  std::string out;
-  out.reserve(text.size() + 1024);
-  for (size_t at = 0; at < text.size();) {
-    size_t nl = text.find('\n', at);
-    if (nl == std::string::npos) nl = text.size();
-    const size_t len = nl - at;
-    const bool cr = len > 0 && text[at + len - 1] == '\r';
-    const size_t content = cr ? len - 1 : len;
-    out.append(text, at, content);
-    if (needs_pad(text.data() + at, len)) out.append(80 - content, ' ');
-    if (cr) out += '\r';
-    if (nl < text.size()) out += '\n';
-    at = nl + 1;
-  }
+  std::string out;  // built only once a line needs padding
+  size_t copied = 0;  // text[0, copied) is in `out`
+  for_each_line(text, [&](int, const char* line, size_t len) {
+    // gemmi keeps a '\r' in the line's length, and tells records by their first four
+    // letters in any case. (line[len] is '\0' at the end of the text.)
+    const size_t raw = len + (line[len] == '\r' ? 1 : 0);
+    if (raw > 72 && raw < 80 &&
+        (starts_with_ci(line, line + len, "SSBO") || starts_with_ci(line, line + len, "LINK"))) {
+      const size_t end = size_t(line - text.data()) + len;
+      out.append(text, copied, end - copied).append(80 - len, ' ');
+      copied = end;
+    }
+    return true;
+  });
+  if (copied == 0) return;
+  out.append(text, copied, std::string::npos);
   text.swap(out);
 }
 
@@ -506,7 +495,6 @@ Structure convert(const gemmi::Model& model, const std::string& name) {
   return s;
 }
 
-// gemmi silently reads no atoms when a tag it requires is missing: say which.
 // gemmi reads integers (residue numbers, serials, counts, in _atom_site, _struct_conn,
 // _struct_conf and more) with an int parser that overflows silently (found by fuzzing): a
 // whole number beyond the int range anywhere in the block is refused instead of becoming
@@ -539,6 +527,7 @@ void check_cif_integers(const gemmi::cif::Block& block, const std::string& name)
   }
 }
 
+// gemmi silently reads no atoms when a tag it requires is missing: say which.
 void check_atom_site_tags(const gemmi::cif::Block& block, const std::string& name) {
   static const char* const kRequired[] = {"id", "type_symbol", "label_alt_id", "label_asym_id",
                                           "Cartn_x", "Cartn_y", "Cartn_z", "occupancy",
@@ -551,7 +540,6 @@ void check_atom_site_tags(const gemmi::cif::Block& block, const std::string& nam
   }
   if (present > 0 && !missing.empty())
     fail(name, "no atoms read: the _atom_site table lacks " + missing);
-  check_cif_integers(block, name);
 }
 
 Structure parse_text(std::string text, const std::string& name, const LoadOptions& opt,
@@ -566,8 +554,9 @@ Structure parse_text(std::string text, const std::string& name, const LoadOption
     fail(name, "unknown format: neither PDB (no PDB records such as ATOM or HEADER) nor mmCIF "
                "(no data_ block)");
 
-  // gemmi's document and structure, and ours: measured at most ~6x the text (mmCIF).
-  check_memory(double(text.size()) * 8.0, name + ": reading " + format_bytes(double(text.size())));
+  // gemmi's document and structure, and ours: peak growth measured 8.3x the text for the
+  // 6ZU5 ribosome mmCIF (21 MB -> 175 MB) and 4.3x for 1AON's PDB (5 MB -> 21 MB).
+  check_memory(double(text.size()) * 10.0, name + ": reading " + format_bytes(double(text.size())));
   gemmi::Structure gst;
   try {
     if (format == Format::Pdb) {
@@ -582,6 +571,7 @@ Structure parse_text(std::string text, const std::string& name, const LoadOption
       gemmi::cif::Document doc = gemmi::cif::read_memory(text.data(), text.size(), name.c_str());
       if (doc.blocks.empty()) fail(name, "no atoms (no mmCIF data block)");
       check_atom_site_tags(doc.blocks[0], name);
+      check_cif_integers(doc.blocks[0], name);
       gst = gemmi::make_structure(doc);
     }
   } catch (const InputError&) {
