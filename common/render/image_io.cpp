@@ -172,8 +172,23 @@ uint8_t to_srgb8(float linear) {
 // size that disagrees would put its reader and ours out of step (found by fuzzing: a
 // chlist read past its declared end, then a "1.6 GB" attribute). Checks the value of
 // `type` against `size` and leaves `in` after the value.
+// What one part's header says about the size of its pixels (the attributes OpenEXR
+// sizes its buffers by).
+struct ExrLayout {
+  int64_t x_min = 0, y_min = 0, x_max = -1, y_max = -1;  // dataWindow
+  int64_t bytes_per_pixel = 0;                           // over the channel list
+  int compression = 0;                                   // OpenEXR's enum
+  int64_t tile_x = 0, tile_y = 0;                        // tiledesc (0: scanlines)
+};
+
+int64_t read_le32(const char* p) {
+  return int32_t(uint32_t(uint8_t(p[0])) | uint32_t(uint8_t(p[1])) << 8 | uint32_t(uint8_t(p[2])) << 16 |
+                 uint32_t(uint8_t(p[3])) << 24);
+}
+
 template <typename Bad>
-void check_exr_attribute(std::ifstream& in, const std::string& name, const std::string& type, int64_t size, Bad bad) {
+void check_exr_attribute(std::ifstream& in, const std::string& name, const std::string& type, int64_t size, Bad bad,
+                         ExrLayout* layout) {
   static const std::map<std::string, int64_t> fixed = {
       {"int", 4},      {"float", 4},      {"double", 8},     {"box2i", 16},        {"box2f", 16},
       {"v2i", 8},      {"v2f", 8},        {"v2d", 16},       {"v3i", 12},          {"v3f", 12},
@@ -207,9 +222,52 @@ void check_exr_attribute(std::ifstream& in, const std::string& name, const std::
       }
       at = nul + 1 + 16;
       if (at > v.size()) bad(what + " is truncated");
+      const int64_t pixel_type = read_le32(v.data() + nul + 1);  // UINT, HALF, FLOAT
+      if (name == "channels") layout->bytes_per_pixel += pixel_type == 1 ? 2 : 4;
     }
   }
+  if ((name == "dataWindow" && type == "box2i") || (name == "compression" && type == "compression") ||
+      (name == "tiles" && type == "tiledesc")) {
+    char v[16];
+    if (!in.read(v, size)) bad(what + " is truncated");
+    if (type == "box2i") {
+      layout->x_min = read_le32(v);
+      layout->y_min = read_le32(v + 4);
+      layout->x_max = read_le32(v + 8);
+      layout->y_max = read_le32(v + 12);
+    } else if (type == "compression") {
+      layout->compression = uint8_t(v[0]);
+    } else {
+      layout->tile_x = uint32_t(read_le32(v));
+      layout->tile_y = uint32_t(read_le32(v + 4));
+    }
+    return;
+  }
   in.seekg(size, std::ios::cur);
+}
+
+// The bytes of pixels a file of `file_bytes` can plausibly hold: no EXR compression packs
+// more than ~1000:1 (deflate's limit), so 4096:1 is generous; 64 MiB at least.
+double max_exr_pixel_bytes(double file_bytes) { return std::max(4096.0 * file_bytes, 64.0 * 1024 * 1024); }
+
+// Refuses a part whose pixels, or whose decoding buffers, a file this small cannot need:
+// OpenEXR allocates a block of scanlines (up to 256 for DWAB) or a tile per thread when
+// the file is opened (found by fuzzing: a 2 kB file declaring 2097160 x 8 pixels of 14
+// channels made it ask for 1.9 GB), before any pixel is read.
+template <typename Bad>
+void check_exr_layout(const ExrLayout& l, double file_bytes, Bad bad) {
+  const double width = double(l.x_max) - double(l.x_min) + 1, height = double(l.y_max) - double(l.y_min) + 1;
+  if (!(width >= 1 && height >= 1) || l.bytes_per_pixel == 0) return;  // OpenImageIO reports it
+  static const int kLinesPerBlock[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};  // NONE .. DWAB
+  const double lines = l.compression >= 0 && l.compression < 10 ? kLinesPerBlock[l.compression] : 256;
+  const double bpp = double(l.bytes_per_pixel);
+  const double pixels = width * height * bpp;
+  const double block = l.tile_x > 0 ? double(l.tile_x) * double(l.tile_y) * bpp : width * std::min(height, lines) * bpp;
+  const double limit = max_exr_pixel_bytes(file_bytes);
+  if (pixels > limit || block > limit)
+    bad("declares " + std::to_string(int64_t(width)) + "x" + std::to_string(int64_t(height)) + " pixels of " +
+        std::to_string(l.bytes_per_pixel) + " bytes (" + format_bytes(std::max(pixels, block)) + ") in a file of " +
+        format_bytes(file_bytes) + ": more than any EXR compression holds (truncated or corrupt)");
 }
 
 // Walks the EXR header's attributes (name, type, int32 size, value) before OpenEXR does:
@@ -235,6 +293,7 @@ void check_exr_header(const std::string& path) {
   };
   auto bad = [&](const std::string& why) { throw InputError(path + ": corrupt EXR header: " + why); };
   for (int parts = 0, attributes = 0; parts < 4096; ++parts) {
+    ExrLayout layout;
     for (;;) {
       std::string name, type;
       if (!read_word(&name)) bad("an attribute name is not terminated");
@@ -248,8 +307,9 @@ void check_exr_header(const std::string& path) {
       if (size < 0 || size > left)
         bad("attribute \"" + shorten(name, 40) + "\" claims " + std::to_string(size) + " bytes, " +
             std::to_string(left) + " remain in the file");
-      check_exr_attribute(in, name, type, size, bad);
+      check_exr_attribute(in, name, type, size, bad, &layout);
     }
+    check_exr_layout(layout, double(file_size), [&](const std::string& why) { throw InputError(path + ": " + why); });
     if (!multipart) return;
     if (in.peek() == 0) return;  // the empty header that ends a multi-part list
   }
@@ -345,18 +405,6 @@ Frame read_exr(const std::string& path) {
   for (int c = 0; c < spec.nchannels; ++c) index[spec.channelnames[size_t(c)]] = c;
   const int nch = spec.nchannels;
   if (spec.width <= 0 || spec.height <= 0 || nch <= 0) throw InputError(path + ": empty image");
-  // Pixels a small file cannot hold (found by fuzzing: 3.7 Mpx x 12 channels declared by
-  // a few kB) are refused before they are allocated and zero-filled: no EXR compression
-  // packs more than ~1000:1 (deflate's limit), so 4096:1 is generous.
-  {
-    std::error_code ec;
-    const double file_bytes = double(fs::file_size(path, ec));
-    const double pixel_bytes = 4.0 * double(spec.width) * double(spec.height) * double(nch);
-    if (!ec && pixel_bytes > std::max(4096.0 * file_bytes, 64.0 * 1024 * 1024))
-      throw InputError(path + ": declares " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " x " +
-                       std::to_string(nch) + " channels (" + format_bytes(pixel_bytes) + ") in a file of " +
-                       format_bytes(file_bytes) + ": more than any EXR compression holds (truncated or corrupt)");
-  }
   // The pixels as read, the planes, and the caller's copies: about three times the floats.
   check_memory(3.0 * 4.0 * double(spec.width) * double(spec.height) * double(nch),
                path + ": reading a " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " EXR of " +
@@ -366,7 +414,18 @@ Frame read_exr(const std::string& path) {
   f.height = spec.height;
   const size_t n = f.pixel_count();
   std::vector<float> px(n * size_t(nch));
-  if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, px.data()))
+  // OpenImageIO 2.4's read_image/read_scanlines allocate a buffer of 256 scanlines whatever
+  // the height (found by fuzzing: a 1 kB file declaring 327681x1 pixels asked for 1.6 GB);
+  // an image lower than that is read a scanline at a time, which allocates one scanline.
+  bool read_ok = true;
+  if (f.height >= 256) {
+    read_ok = in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, px.data());
+  } else {
+    const size_t row = size_t(f.width) * size_t(nch);
+    for (int y = 0; y < f.height && read_ok; ++y)
+      read_ok = in->read_scanline(y, 0, OIIO::TypeDesc::FLOAT, px.data() + size_t(y) * row);
+  }
+  if (!read_ok)
     throw InputError(path + ": cannot read pixels (truncated or corrupt EXR?): " + shorten(in->geterror(), 200));
   in->close();
 

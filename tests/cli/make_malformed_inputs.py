@@ -320,6 +320,9 @@ case("compare/size-mismatch", "compare {dir}/a.exr {dir}/b.exr", 1, ["8x8", "9x8
 case("compare/declared-pixels-beyond-file", "compare {dir}/p.exr {dir}/p.exr", 1, ["p.exr", "more than any EXR compression"],
      files={"p.exr": {"hex": open(os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                                "../fuzz/regressions/fuzz_exr/declared_pixels_beyond_file"), "rb").read().hex()}})
+case("compare/fuzz-openexr_line_buffer_1_9GB", "compare {dir}/f.exr {dir}/f.exr", 1, ["f.exr", "2097160x8", "more than any EXR compression"],
+     files={"f.exr": {"hex": open(os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                               "../fuzz/regressions/fuzz_exr/openexr_line_buffer_1.9GB"), "rb").read().hex()}})
 for reg in ["openexr_untyped_attribute_size_1.7GB", "openexr_string_attribute_size_1.8GB", "openexr_chlist_size_mismatch"]:
     case("compare/fuzz-" + reg.replace(".", "_"), "compare {dir}/f.exr {dir}/f.exr", 1, ["f.exr", "corrupt EXR header"],
          files={"f.exr": {"hex": open(os.path.join(os.path.dirname(os.path.abspath(__file__)),
