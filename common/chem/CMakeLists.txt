@@ -2,8 +2,10 @@
 add_library(ocular_chem STATIC
   bonds.cpp
   element_data.cpp
+  freesasa_config.cpp
   protor_radii.cpp
   selection.cpp
+  selection_lexer.cpp
   structure_info.cpp
   structure_io.cpp
 )

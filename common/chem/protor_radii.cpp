@@ -1,5 +1,6 @@
 #include "common/chem/protor_radii.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <unordered_map>
 
 #include "common/chem/element_data.h"
+#include "common/chem/freesasa_config.h"
 #include "common/base/error.h"
 #include "common/base/input_file.h"
 #include "common/base/text.h"
@@ -143,6 +145,20 @@ std::optional<double> protor_radius(const std::string& residue_name, const std::
   return class_radii().at(c);
 }
 
+std::vector<std::pair<std::string, std::string>> protor_table_atoms() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [residue, atoms] : class_table())
+    for (const auto& a : atoms) out.emplace_back(residue, a.first);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool RadiiTable::add(const std::string& residue_name, const std::string& atom_name, double radius_A) {
+  std::string r = upper(residue_name), a = upper(atom_name);
+  if (r == "*") return wildcard_.emplace(a, radius_A).second;
+  return exact_.emplace(std::make_pair(r, a), radius_A).second;
+}
+
 std::optional<double> RadiiTable::lookup(const std::string& residue_name, const std::string& atom_name) const {
   std::string a = upper(atom_name);
   auto e = exact_.find({upper(residue_name), a});
@@ -152,7 +168,18 @@ std::optional<double> RadiiTable::lookup(const std::string& residue_name, const 
   return std::nullopt;
 }
 
+double parse_table_radius(const std::string& field, const std::string& name_for_messages, int line_no) {
+  char* end = nullptr;
+  double r = std::strtod(field.c_str(), &end);
+  if (end == field.c_str() || *end != '\0' || !std::isfinite(r) || !(r > 0) || r > kMaxTableRadiusA)
+    throw InputError(name_for_messages, line_no,
+                     "radius '" + shorten(field, 40) + "' is not a number in (0, " +
+                         std::to_string(int(kMaxTableRadiusA)) + "] (Angstrom)");
+  return r;
+}
+
 RadiiTable parse_radii_table(const std::string& text, const std::string& name_for_messages) {
+  if (looks_like_freesasa_config(text)) return parse_freesasa_config(text, name_for_messages);
   RadiiTable t;
   t.source = name_for_messages;
   std::map<std::pair<std::string, std::string>, int> first_line;
@@ -171,21 +198,13 @@ RadiiTable parse_radii_table(const std::string& text, const std::string& name_fo
     if (f.size() != 3)
       throw InputError(name_for_messages, line_no,
                        "expected 'RESNAME ATOMNAME RADIUS' (3 fields), got " + std::to_string(f.size()));
-    char* end = nullptr;
-    double r = std::strtod(f[2].c_str(), &end);
-    if (end == f[2].c_str() || *end != '\0' || !std::isfinite(r) || !(r > 0) || r > kMaxTableRadiusA)
-      throw InputError(name_for_messages, line_no,
-                       "radius '" + shorten(f[2], 40) + "' is not a number in (0, " +
-                           std::to_string(int(kMaxTableRadiusA)) + "] (Angstrom)");
+    const double r = parse_table_radius(f[2], name_for_messages, line_no);
     auto key = std::make_pair(upper(f[0]), upper(f[1]));
     auto [it, inserted] = first_line.emplace(key, line_no);
     if (!inserted)
       throw InputError(name_for_messages, line_no,
                        "repeated entry " + shorten(f[0], 40) + " " + shorten(f[1], 40) + " (first on line " + std::to_string(it->second) + ")");
-    if (key.first == "*")
-      t.wildcard_[key.second] = r;
-    else
-      t.exact_[key] = r;
+    t.add(key.first, key.second, r);
   }
   if (t.size() == 0)
     throw InputError(name_for_messages + ": no radius entries (expected lines 'RESNAME ATOMNAME RADIUS')");
@@ -231,8 +250,8 @@ AtomRadii assign_table_radii(const Structure& s, const RadiiTable& table) {
 
 AtomRadii assign_element_radii(const Structure& s) {
   AtomRadii out = assign(s, [](size_t) { return std::optional<double>(); });
-  // Here the element radius is the set itself; only elements without a published radius
-  // (element_data.h's 2.0 A stand-in) count as fallbacks.
+  // Here the element radius is the set itself; only atoms without a published radius
+  // (unknown elements and Z > 103: element_data.h's 2.0 A stand-in) count as fallbacks.
   for (size_t i = 0; i < s.atom_count(); ++i)
     out.from_fallback[i] = std::string(element_info(s.element[i]).radius_source).rfind("fallback", 0) == 0;
   return out;

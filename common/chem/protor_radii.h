@@ -14,12 +14,17 @@
 // fallbacks; FreeSASA's default (--unknown=guess) likewise guesses from the element, from
 // its own element table, so results on such atoms may differ from FreeSASA's.
 //
-// Radius tables (`ocular area --radii FILE`): one entry per line,
-//   RESNAME ATOMNAME RADIUS      e.g.  "ALA CB 1.88", "* OXT 1.46"
-// '*' as RESNAME matches any residue (an exact residue entry wins over it); names are
-// case-insensitive; '#' starts a comment; blank lines are ignored. Every malformed line
-// (wrong field count, a radius that is not a finite number > 0, a repeated entry) is an
-// InputError naming the file and line; a table without entries is an error too.
+// Radius tables (`ocular area --radii FILE`) come in two formats, told apart by content:
+//  - simple: one entry per line,
+//      RESNAME ATOMNAME RADIUS      e.g.  "ALA CB 1.88", "* OXT 1.46"
+//  - FreeSASA's classifier configuration (its protor.config, naccess.config, oons.config),
+//    recognised by a line starting with "types:", "atoms:" or "name:"; see
+//    freesasa_config.h.
+// In both, '*' (FreeSASA: ANY) as residue matches any residue (an exact residue entry
+// wins over it); residue and atom names are case-insensitive; '#' starts a comment;
+// blank lines are ignored. Every malformed line (wrong field count, a radius that is not
+// a finite number in (0, kMaxTableRadiusA], a repeated entry) is an InputError naming the
+// file and line; a table without entries is an error too.
 #pragma once
 #include <cstdint>
 #include <map>
@@ -39,15 +44,21 @@ std::optional<double> protor_radius(const std::string& residue_name, const std::
 // ProtOr class name ("C4H1", ...) of the atom, or "" when not in the table.
 std::string protor_class(const std::string& residue_name, const std::string& atom_name);
 
+// Every (residue, atom) pair of the ProtOr table, upper case, sorted.
+std::vector<std::pair<std::string, std::string>> protor_table_atoms();
+
 class RadiiTable {
  public:
   // Exact (residue, atom) entry, else the '*' entry for the atom, else nullopt.
   std::optional<double> lookup(const std::string& residue_name, const std::string& atom_name) const;
   size_t size() const { return exact_.size() + wildcard_.size(); }
+  // Adds an entry (residue "*": any residue); false, changing nothing, when the pair is
+  // already there. The parsers check the radius.
+  bool add(const std::string& residue_name, const std::string& atom_name, double radius_A);
   std::string source;  // file name, for messages
+  std::string name;    // FreeSASA's "name:" ("ProtOr"); "" for the simple format
 
  private:
-  friend RadiiTable parse_radii_table(const std::string&, const std::string&);
   std::map<std::pair<std::string, std::string>, double> exact_;  // upper-case names
   std::map<std::string, double> wildcard_;
 };
@@ -55,8 +66,12 @@ class RadiiTable {
 // The largest radius a table may give (coarse-grained beads stay well below).
 constexpr double kMaxTableRadiusA = 100;
 
-// Parses the text of a radius table; `name_for_messages` stands for the file in errors.
-// Radii must be in (0, kMaxTableRadiusA] A.
+// The radius written `field` on line `line_no`: a finite number in (0, kMaxTableRadiusA]
+// A, else an InputError naming the file and line.
+double parse_table_radius(const std::string& field, const std::string& name_for_messages, int line_no);
+
+// Parses the text of a radius table, either format; `name_for_messages` stands for the
+// file in errors.
 RadiiTable parse_radii_table(const std::string& text, const std::string& name_for_messages);
 // Reads and parses a radius table file (InputError if unreadable).
 RadiiTable load_radii_table(const std::string& path);

@@ -1,6 +1,9 @@
-// Element table: Bondi radii of the common elements, the documented fallbacks,
-// Cordero covalent radii, Jmol colors, symbol lookup.
+// Element table: Bondi radii of the common elements, gemmi's for the metals Bondi and
+// Mantina lack, the documented fallbacks, Cordero covalent radii, Jmol colors, symbol
+// lookup.
 #include <gtest/gtest.h>
+
+#include <gemmi/elem.hpp>
 
 #include <string>
 
@@ -20,18 +23,48 @@ TEST(ElementData, BondiRadii) {
     EXPECT_STREQ(element_info(z).radius_source, "Bondi 1964") << z;
 }
 
-// Mantina 2009 for main-group elements Bondi lacks (Ca 2.31, B 1.92); 2.0 A otherwise.
-TEST(ElementData, Fallbacks) {
+// Mantina 2009 for main-group elements Bondi lacks (Ca 2.31, B 1.92); the 2.0 A fallback
+// only for unknown atoms (Z = 0) and the superheavy elements (Z > 103).
+TEST(ElementData, MantinaAndFallbacks) {
   EXPECT_FLOAT_EQ(element_info(20).vdw_radius_A, 2.31f);
   EXPECT_STREQ(element_info(20).radius_source, "Mantina 2009");
   EXPECT_FLOAT_EQ(element_info(5).vdw_radius_A, 1.92f);
-  EXPECT_FLOAT_EQ(element_info(26).vdw_radius_A, 2.0f);  // Fe: neither source
-  EXPECT_NE(std::string(element_info(26).radius_source).find("fallback"), std::string::npos);
   EXPECT_STREQ(element_info(0).symbol, "X");
   EXPECT_FLOAT_EQ(element_info(0).vdw_radius_A, kFallbackVdwRadiusA);
+  EXPECT_EQ(std::string(element_info(0).radius_source).rfind("fallback", 0), 0u);
+  for (int z = 1; z <= 103; ++z)
+    EXPECT_NE(std::string(element_info(z).radius_source).rfind("fallback", 0), 0u)
+        << element_info(z).symbol << ": " << element_info(z).radius_source;
+  for (int z = 104; z <= kMaxAtomicNumber; ++z) {
+    EXPECT_FLOAT_EQ(element_info(z).vdw_radius_A, kFallbackVdwRadiusA) << z;
+    EXPECT_EQ(std::string(element_info(z).radius_source).rfind("fallback", 0), 0u) << z;
+  }
   EXPECT_EQ(&element_info(-1), &element_info(0));
   EXPECT_EQ(&element_info(119), &element_info(0));
   EXPECT_EQ(&element_info(1000), &element_info(0));
+}
+
+// Metals and the other elements neither Bondi nor Mantina list take gemmi's table, read
+// here through gemmi itself (Fe 1.26, not the old 2.0 stand-in); Bondi's metals (Mg, Cu,
+// Zn, ...) agree with gemmi. The one documented difference: Pt, Bondi 1964's 1.72 where
+// gemmi has 1.75.
+TEST(ElementData, MetalsFollowGemmi) {
+  auto gemmi_r = [](int z) { return gemmi::vdw_radius(static_cast<gemmi::El>(z)); };
+  for (const char* sym : {"Fe", "Zn", "Cu", "Mg", "Mn", "Co", "Ni", "Mo", "W", "V", "Cr", "Ti", "Sc", "Gd", "Eu",
+                          "Yb", "Cd", "Hg", "Ca", "Na", "K"}) {
+    const int z = element_from_symbol(sym);
+    ASSERT_GT(z, 0) << sym;
+    EXPECT_EQ(element_info(z).vdw_radius_A, gemmi_r(z)) << sym;
+  }
+  EXPECT_FLOAT_EQ(element_info(26).vdw_radius_A, 1.26f);  // and not 2.0
+  for (int z = 1; z <= 103; ++z) {
+    if (z == 78) continue;
+    EXPECT_EQ(element_info(z).vdw_radius_A, gemmi_r(z)) << element_info(z).symbol;
+  }
+  EXPECT_FLOAT_EQ(element_info(78).vdw_radius_A, 1.72f);
+  EXPECT_STREQ(element_info(78).radius_source, "Bondi 1964");
+  EXPECT_NE(std::string(element_info(26).radius_source).find("gemmi"), std::string::npos);
+  EXPECT_STREQ(element_info(30).radius_source, "Bondi 1964");  // Zn: Bondi's, equal to gemmi's
 }
 
 // Cordero 2008: H 0.31, C(sp3) 0.76, N 0.71, O 0.66, S 1.05, Fe (low spin) 1.32.

@@ -1,5 +1,5 @@
-// Radius tables ("RESNAME ATOMNAME RADIUS" lines) through parse_radii_table, then
-// assign_table_radii on a small fixed structure.
+// Radius tables ("RESNAME ATOMNAME RADIUS" lines, or FreeSASA's classifier format) through
+// parse_radii_table, then assign_table_radii on a small fixed structure.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
