@@ -14,6 +14,8 @@ option(OCULAR_BUILD_BENCH "Build the benchmarks" ON)
 option(OCULAR_WITH_RT "Build the real-time backend (OpenCL + OpenGL/EGL) and the validation harness" ON)
 
 add_compile_options(-Wall -Wextra)
+# The libraries are linked into the subcommand modules (cli/CMakeLists.txt): shared objects.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(OCULAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

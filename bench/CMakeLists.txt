@@ -45,3 +45,13 @@ if(OCULAR_WITH_RT)
                         nlohmann_json::nlohmann_json)
   target_compile_definitions(ocular_ses_bench PRIVATE OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Whole-process start-up cost of `ocular` subcommands next to FreeSASA (JSON lines).
+add_executable(ocular_startup_bench startup_bench.cpp)
+target_compile_definitions(ocular_startup_bench PRIVATE OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           OCULAR_BINARY="$<TARGET_FILE:ocular>")
+add_dependencies(ocular_startup_bench ocular)
+if(OCULAR_BUILD_TESTS)
+  add_test(NAME startup_bench_quick COMMAND ocular_startup_bench --runs 1)
+  set_tests_properties(startup_bench_quick PROPERTIES LABELS bench TIMEOUT 120)
+endif()

@@ -1,20 +1,46 @@
-add_executable(ocular
-  main.cpp
-  render_command.cpp
-  info_command.cpp
-  compare_command.cpp
-  area_command.cpp
-  commands.h
-  cli_util.h
-  progress_bar.cpp
-  progress_bar.h
-)
-target_include_directories(ocular PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(ocular PRIVATE ocular_areas ocular_report ocular_metrics ocular_ref
-                      CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The command line: `ocular` is a launcher (launcher.cpp) that links no library; each
+# subcommand is a module ocular-SUB.so (module_main.cpp + SUB_command.cpp + the libraries
+# it needs) that the launcher loads with dlopen, so that a subcommand pays the start-up of
+# its own libraries only and `ocular --help` pays none (README, "Start-up").
+add_executable(ocular launcher.cpp)
+target_compile_definitions(ocular PRIVATE OCULAR_VERSION="${PROJECT_VERSION}")
+target_link_libraries(ocular PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(ocular PROPERTIES INSTALL_RPATH "")
+
+# ocular_cli_module(SUB SOURCES... LIBS ...): the module of subcommand SUB.
+function(ocular_cli_module sub)
+  cmake_parse_arguments(M "" "" "SOURCES;LIBS" ${ARGN})
+  set(target ocular_cli_${sub})
+  add_library(${target} MODULE module_main.cpp ${M_SOURCES} cli_util.h commands.h)
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME "ocular-${sub}" PREFIX "" SUFFIX ".so"
+                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE OCULAR_VERSION="${PROJECT_VERSION}"
+                             OCULAR_ADD_COMMAND=add_${sub}_command)
+  if(OCULAR_WITH_RT)
+    target_compile_definitions(${target} PRIVATE OCULAR_WITH_RT=1)
+  endif()
+  # No undefined symbols left for the launcher to provide.
+  target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  target_link_libraries(${target} PRIVATE ${M_LIBS} CLI11::CLI11 nlohmann_json::nlohmann_json)
+  add_dependencies(ocular ${target})
+  install(TARGETS ${target} LIBRARY DESTINATION lib/ocular)
+endfunction()
+
+set(_render_libs ocular_ref)
 if(OCULAR_WITH_RT)
-  # `ocular validate` and `--backend rt` need the real-time backend.
-  target_sources(ocular PRIVATE validate_command.cpp)
-  target_link_libraries(ocular PRIVATE ocular_validate ocular_rt)
-  target_compile_definitions(ocular PRIVATE OCULAR_WITH_RT=1)
+  list(APPEND _render_libs ocular_rt)
 endif()
+ocular_cli_module(render SOURCES render_command.cpp progress_bar.cpp progress_bar.h LIBS ${_render_libs})
+ocular_cli_module(info SOURCES info_command.cpp LIBS ocular_chem)
+ocular_cli_module(compare SOURCES compare_command.cpp report_folder.cpp report_folder.h LIBS ocular_report ocular_metrics)
+ocular_cli_module(area SOURCES area_command.cpp LIBS ocular_areas ocular_grids)
+if(OCULAR_WITH_RT)
+  ocular_cli_module(validate SOURCES validate_command.cpp progress_bar.cpp report_folder.cpp
+                    LIBS ocular_validate ocular_report ocular_metrics)
+endif()
+
+# `cmake --install build` puts `ocular` on PATH (CMAKE_INSTALL_PREFIX/bin, /usr/local/bin by
+# default) and its modules in CMAKE_INSTALL_PREFIX/lib/ocular, where the launcher looks
+# (beside itself first, as in the build tree); kernels and tables are embedded.
+install(TARGETS ocular RUNTIME DESTINATION bin)

@@ -29,6 +29,7 @@
 
 #include "cli/cli_util.h"
 #include "cli/commands.h"
+#include "common/base/text.h"
 #include "common/base/atomic_file.h"
 #include "common/base/error.h"
 #include "common/base/mesh_io.h"
@@ -78,7 +79,7 @@ void require_finite(const validate::SurfaceMeasure& m, std::initializer_list<dou
 
 std::string describe_radii(const std::string& radii) {
   if (radii == "protor") return "protor (ProtOr, Tsai et al. 1999; FreeSASA's default)";
-  if (radii == "bondi") return "bondi (element van der Waals radii, Bondi 1964)";
+  if (radii == "bondi") return "bondi (element van der Waals radii: Bondi 1964 where tabulated)";
   return "file " + radii;
 }
 
@@ -118,6 +119,19 @@ Scene area_scene(const AreaArgs& args, ReprType type, const std::string& radii, 
   return scene;
 }
 
+// `ocular area --json`: one object a run; every surface has the keys format_version,
+// structure, model, surface, probe_A, radii, selection, method, atoms, fallback_radii,
+// total_area_A2, volume_A3 (null where not computed), time_s; then its own
+// (docs/json-outputs.md). The version changes when a key changes meaning or goes.
+constexpr int kAreaJsonVersion = 1;
+
+// A selection that matches nothing is said on stderr too (the area is then 0, not an error).
+void warn_if_nothing_selected(const validate::SurfaceMeasure& m, const AreaArgs& args) {
+  if (m.atoms.empty())
+    std::fprintf(stderr, "ocular: warning: %s: selection \"%s\" matches no atom (of %zu)\n", args.path.c_str(),
+                 shorten(args.selection, 80).c_str(), m.structure_atoms);
+}
+
 nlohmann::json per_atom_json(const Structure& s, const validate::SurfaceMeasure& m) {
   nlohmann::json list = nlohmann::json::array();
   for (size_t k = 0; k < m.atoms.size(); ++k) {
@@ -155,6 +169,7 @@ int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
   mo.mesh_rt = args.mesher == "rt" || args.mesher == "both";
   mo.rt_failure_is_note = args.mesher == "both";
   validate::SurfaceMeasure m = validate::measure_surface(scene, 0, mo);
+  warn_if_nothing_selected(m, args);
   const GaussianSurfacePrim& surf = m.gaussian;
   const bool empty_iso = !(surf.isovalue > 0);
   if (!args.export_mesh.empty()) {
@@ -185,8 +200,12 @@ int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
                         {"mesh_s", r.mesh_s},
                         {"vdb_bytes", r.vdb_bytes},
                         {"dense_bytes", r.dense_bytes}});
-    nlohmann::json j = {{"structure", args.path},  {"model", args.model},
+    double time_s = 0;
+    for (const validate::MeshMeasure& r : m.meshes) time_s += r.density_s + r.mesh_s;
+    nlohmann::json j = {{"format_version", kAreaJsonVersion},
+                        {"structure", args.path},  {"model", args.model},
                         {"surface", "gaussian"},   {"probe_A", nullptr},
+                        {"volume_A3", nullptr},    {"time_s", time_s},
                         {"radii", radii_set},      {"selection", args.selection},
                         {"method", "mesh"},        {"atoms", m.atoms.size()},
                         {"fallback_radii", m.fallback_radii}, {"radius_scale", scale},
@@ -230,13 +249,15 @@ int run_ses_area(const AreaArgs& args) {
   validate::MeasureOptions mo;
   mo.per_atom = args.per_atom;
   const validate::SurfaceMeasure m = validate::measure_surface(scene, 0, mo);
+  warn_if_nothing_selected(m, args);
   const SesArea& area = m.ses;
   require_finite(m, {area.volume_A3, area.convex_A2, area.saddle_A2, area.concave_A2}, args.path);
   if (m.fallback_radii > 0)
     std::fprintf(stderr, "ocular: warning: %zu of %zu selected atoms have fallback radii\n", m.fallback_radii,
                  m.atoms.size());
   if (args.json) {
-    nlohmann::json j = {{"structure", args.path}, {"model", args.model},     {"surface", "ses"},
+    nlohmann::json j = {{"format_version", kAreaJsonVersion},
+                        {"structure", args.path}, {"model", args.model},     {"surface", "ses"},
                         {"probe_A", probe_A},     {"radii", args.radii},     {"selection", args.selection},
                         {"method", "exact"},      {"atoms", m.atoms.size()}, {"fallback_radii", m.fallback_radii},
                         {"total_area_A2", m.exact_A2}, {"volume_A3", area.volume_A3}, {"time_s", m.exact_s},
@@ -300,6 +321,7 @@ int run_area(const AreaArgs& args) {
   validate::MeasureOptions mo;
   mo.per_atom = args.per_atom;
   const validate::SurfaceMeasure m = validate::measure_surface(scene, 0, mo);
+  warn_if_nothing_selected(m, args);
   require_finite(m, {}, args.path);
 
   const char* fallback_what = args.radii == "bondi" ? "have no published van der Waals radius (2.0 A used)"
@@ -311,9 +333,11 @@ int run_area(const AreaArgs& args) {
                  fallback_what);
 
   if (args.json) {
-    nlohmann::json j = {{"structure", args.path},
+    nlohmann::json j = {{"format_version", kAreaJsonVersion},
+                        {"structure", args.path},
                         {"model", args.model},
                         {"surface", args.surface},
+                        {"volume_A3", nullptr},
                         {"probe_A", probe_A},
                         {"radii", args.radii},
                         {"selection", args.selection},
@@ -348,12 +372,13 @@ int run_area(const AreaArgs& args) {
 Runner add_area_command(CLI::App& app) {
   auto args = std::make_shared<AreaArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "area", "Exact van der Waals or solvent-accessible surface area of a structure (total and per atom)");
+      "area", "Surface area of a structure: exact VdW, SAS and SES, or the Gaussian surface's mesh");
   cmd->add_option("structure", args->path, "Structure file (.pdb/.cif/.ent, optionally .gz)")->required();
   cmd->add_option("--surface", args->surface, "vdw | sas | ses | gaussian")->capture_default_str();
   cmd->add_option("--probe", args->probe_A, "Probe radius for --surface sas, A [default: 1.4]");
   cmd->add_option("--radii", args->radii,
-                  "protor | bondi | FILE with lines 'RESNAME ATOMNAME RADIUS' ('*' = any residue) [default: protor; "
+                  "protor | bondi | FILE with lines 'RESNAME ATOMNAME RADIUS' ('*' = any residue) or a FreeSASA "
+                  "classifier configuration (types:/atoms: sections, e.g. protor.config) [default: protor; "
                   "bondi for gaussian]")
       ->each([args](const std::string&) { args->radii_given = true; });
   cmd->add_option("--selection", args->selection, "Atoms to include (default: FreeSASA's: no HETATM, no hydrogens)")

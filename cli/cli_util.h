@@ -31,6 +31,14 @@ inline uint64_t parse_count(const std::string& text, const std::string& message,
 
 constexpr uint64_t kMaxSeed = UINT64_MAX;
 
+// Flags that contradict each other (`--ao ray --backend rt`): exit 2 like CLI11's parse
+// errors, with a pointer to the subcommand's help.
+class UsageError : public InputError {
+ public:
+  UsageError(const std::string& subcommand, const std::string& msg)
+      : InputError(msg + " (see 'ocular " + subcommand + " --help')") {}
+};
+
 // `--threads T`: T > 0 caps TBB's parallelism while the returned object lives; 0 = all
 // cores; negative is an InputError.
 inline std::unique_ptr<tbb::global_control> limit_threads(int threads) {

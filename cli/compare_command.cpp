@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/report_folder.h"
 #include "common/base/atomic_file.h"
 #include "common/base/error.h"
 #include "common/render/image_io.h"
@@ -29,6 +31,9 @@ struct CompareArgs {
 };
 
 int run_compare(const CompareArgs& args) {
+  // --report DIR is created (and removed again if the comparison fails), as validate does.
+  std::optional<ReportFolder> report_folder;
+  if (!args.report_dir.empty()) report_folder.emplace(args.report_dir, "--report", "report.json");
   Frame a = read_exr(args.a);
   Frame b = read_exr(args.b);
   if (a.width != b.width || a.height != b.height)
@@ -56,13 +61,12 @@ int run_compare(const CompareArgs& args) {
   validate::ImageMetrics m = validate::compare_frames(a, b, opt);
   validate::FlipResult flip = validate::compute_flip(a, b);
   nlohmann::json metrics = validate::metrics_to_json(m, flip.mean);
-  if (!args.report_dir.empty() && !std::filesystem::is_directory(args.report_dir))
-    throw InputError("--report " + args.report_dir + ": no such folder");
-  if (!args.report_dir.empty()) {
+  if (report_folder) {
     nlohmann::json report = {{"reference", args.a}, {"test", args.b},
                              {"options", {{"silhouette_band_px", args.band_px}, {"z_alpha", args.alpha}}},
                              {"metrics", metrics}};
     write_text_file_atomically(args.report_dir + "/report.json", report.dump(2) + "\n");
+    report_folder->keep();
   }
   if (args.json) {
     std::printf("%s\n", metrics.dump().c_str());
@@ -80,7 +84,7 @@ Runner add_compare_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("compare", "Validation metrics between two EXR images (A = reference)");
   cmd->add_option("a", args->a, "Reference image (.exr)")->required();
   cmd->add_option("b", args->b, "Image to compare (.exr)")->required();
-  cmd->add_option("--report", args->report_dir, "Write DIR/report.json");
+  cmd->add_option("--report", args->report_dir, "Write DIR/report.json (DIR is created when missing)");
   cmd->add_flag("--json", args->json, "Print the metrics object as one JSON line");
   cmd->add_option("--band", args->band_px, "Silhouette band excluded from the masks, pixels")->capture_default_str();
   cmd->add_option("--alpha", args->alpha, "Z-test false-discovery rate (Benjamini-Hochberg)")->capture_default_str();

@@ -1,6 +1,8 @@
 // `ocular render [SCENE.json | STRUCTURE] [-o OUT.exr] [--backend ref|rt] [--spp N]
 //  [--target-error E] [--time-budget S] [--size WxH] [--seed S] [--threads T]
-//  [--repr R] [--ao ray|object|screen|darkening|none] [--ao-distance A] [--stats] [--quiet]`
+//  [--repr R] [--selection SEL] [--color SCHEME|COLOR] [--model N]
+//  [--background COLOR|transparent] [--png-bits 8|16] [--dpi D]
+//  [--ao ray|object|screen|darkening|none] [--ao-distance A] [--stats] [--quiet]`
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,6 +12,7 @@
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
+#include "common/base/hash.h"
 #include "common/base/text.h"
 #include "common/render/frame_memory.h"
 #include "common/scene/default_scene.h"
@@ -17,6 +20,7 @@
 #include "common/render/image_io.h"
 #include "common/scene/representation.h"
 #include "common/render/framing.h"
+#include "common/chem/selection.h"
 #include "common/scene/scene_json.h"
 #include "cpu_ref/ref_backend.h"
 #if OCULAR_WITH_RT
@@ -39,6 +43,12 @@ struct RenderArgs {
   std::optional<std::string> seed;
   int threads = 0;
   std::string repr;
+  std::optional<std::string> selection;
+  std::string color;
+  std::optional<int> model;
+  std::string background;
+  std::optional<int> png_bits;
+  std::optional<double> dpi;
   std::string ao;
   std::string ao_distance;
   bool stats = false;
@@ -61,27 +71,74 @@ void parse_size(const std::string& text, int* w, int* h) {
   *h = int(parse_count(text.substr(x + 1), what, 1, 16384));
 }
 
+// What a structure file draws by default: everything but the waters (as `ocular area`
+// leaves them out; `--selection all` brings them back).
+constexpr const char* kDefaultRenderSelection = "not water";
+
+ReprType parse_repr_flag(const std::string& text) {
+  ReprType t;
+  if (!parse_repr_type(text, &t))
+    throw InputError("--repr '" + shorten(text, 40) +
+                     "': unknown representation (spacefill, sas, sticks, ball-and-stick, gaussian, ses)");
+  return t;
+}
+
+// `--color`: a scheme (element, chain, residue, bfactor) or one color ("#rrggbb", a name).
+ColorSpec parse_color_flag(const std::string& text) {
+  ColorSpec c;
+  if (text != "uniform" && parse_color_scheme(text, &c.scheme)) return c;
+  c.scheme = ColorScheme::Uniform;
+  Rgb srgb;
+  if (text.empty() || (text[0] != '#' && !named_color_srgb(text, &srgb)))
+    throw InputError("--color '" + shorten(text, 40) + "': expected element, chain, residue, bfactor, an sRGB color "
+                     "#rrggbb or a color name (docs/colors.md)");
+  c.uniform = parse_color(text, "--color");
+  return c;
+}
+
 Scene make_scene(const RenderArgs& args) {
   Scene scene;
-  if (args.input.empty()) {
-    scene = default_scene();
-    if (!args.repr.empty()) {
-      ReprType t;
-      if (!parse_repr_type(args.repr, &t))
-        throw InputError("--repr '" + args.repr +
-                         "': unknown representation (spacefill, sas, sticks, ball-and-stick, gaussian, ses)");
-      scene.representations[0].type = t;
-    }
-  } else if (ends_with(args.input, ".json")) {
-    if (!args.repr.empty())
-      throw InputError("--repr applies to a structure file, not to a scene: set it in " + args.input);
+  const bool scene_file = ends_with(args.input, ".json");
+  if (scene_file) {
+    for (auto [given, flag] : {std::pair<bool, const char*>{!args.repr.empty(), "--repr"},
+                               {args.selection.has_value(), "--selection"},
+                               {!args.color.empty(), "--color"},
+                               {args.model.has_value(), "--model"}})
+      if (given)
+        throw UsageError("render", std::string(flag) + " applies to a structure file, not to a scene: set it in " +
+                                       args.input);
     scene = load_scene_file(args.input);
   } else {
-    ReprType t = ReprType::Spacefill;
-    if (!args.repr.empty() && !parse_repr_type(args.repr, &t))
-      throw InputError("--repr '" + args.repr + "': unknown representation (spacefill, sas, sticks, "
-                                                "ball-and-stick, gaussian, ses)");
-    scene = scene_for_structure(args.input, t);
+    const ReprType t = args.repr.empty() ? ReprType::Spacefill : parse_repr_flag(args.repr);
+    if (args.input.empty()) {
+      scene = default_scene();
+      scene.representations[0].type = t;
+    } else {
+      scene = scene_for_structure(args.input, t);
+    }
+    Representation& rep = scene.representations[0];
+    rep.selection = args.selection ? *args.selection : kDefaultRenderSelection;
+    check_selection_syntax(rep.selection);
+    if (!args.color.empty()) rep.color = parse_color_flag(args.color);
+    if (args.model) {
+      if (*args.model < 1) throw InputError("--model must be at least 1 (models are counted from 1)");
+      if (args.input.empty()) throw InputError("--model applies to a structure file (the embedded crambin has one model)");
+      scene.structures[0].model = *args.model;
+    }
+  }
+  if (!args.background.empty()) {
+    if (args.background == "transparent")
+      set_transparent_background(&scene.image);
+    else
+      scene.image.background = parse_color(args.background, "--background"), scene.image.transparent = false;
+  }
+  if (args.png_bits) {
+    if (*args.png_bits != 8 && *args.png_bits != 16) throw InputError("--png-bits must be 8 or 16");
+    scene.image.png_bits = *args.png_bits;
+  }
+  if (args.dpi) {
+    if (!(*args.dpi > 0 && *args.dpi <= 1e6)) throw InputError("--dpi must be a resolution in (0, 1e6] dots per inch");
+    scene.image.dpi = *args.dpi;
   }
   if (args.spp) {
     if (*args.spp < 1) throw InputError("--spp must be at least 1");
@@ -148,6 +205,40 @@ void print_rt_stats(const rt::Stats& st) {
 }
 #endif
 
+std::string format_vector(const Vec3d& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g", v.x, v.y, v.z);
+  return buf;
+}
+
+// What a compositor or a later comparison needs to know about the image: OpenEXR's
+// camera matrices, the camera's parameters, the units, the program and the scene.
+void add_provenance(const Scene& scene, const Camera& camera, Frame* frame) {
+  for (auto [m, plane] : {std::pair{camera.world_to_camera_exr(), &frame->world_to_camera},
+                          std::pair{camera.world_to_ndc_exr(), &frame->world_to_ndc}})
+    plane->assign(m.begin(), m.end());
+  auto& md = frame->metadata;
+  md["ocular:version"] = OCULAR_VERSION;
+  md["ocular:units"] = "Angstrom (Z, camera, world coordinates)";
+  md["ocular:camera_projection"] = camera.projection() == Projection::Perspective ? "perspective" : "orthographic";
+  md["ocular:camera_eye_A"] = format_vector(camera.eye());
+  md["ocular:camera_forward"] = format_vector(camera.forward());
+  md["ocular:camera_up"] = format_vector(camera.up());
+  char buf[64];
+  if (camera.projection() == Projection::Perspective) {
+    std::snprintf(buf, sizeof buf, "%.9g", camera.fov_deg());
+    md["ocular:camera_fov_deg"] = buf;
+  } else {
+    std::snprintf(buf, sizeof buf, "%.9g", camera.ortho_height_A());
+    md["ocular:camera_ortho_height_A"] = buf;
+  }
+  // A hash of the scene as Ocular reads it (after the command line's changes).
+  uint64_t h = kFnv1aBasis;
+  fnv1a(h, scene_to_json(scene));
+  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
+  md["ocular:scene_hash"] = buf;
+}
+
 bool any_coverage(const Frame& f) {
   for (size_t p = 0; p < f.pixel_count(); ++p)
     if (f.rgba[4 * p + 3] > 0) return true;
@@ -170,12 +261,16 @@ int run_render(const RenderArgs& args) {
   const std::string source = args.input.empty() ? "embedded:1crn.pdb" : args.input;
   check_frame_memory(scene.image.width, scene.image.height, source);
   // Created now, so that an output that cannot be written fails before the render.
-  FrameOutput output(png_only ? "" : args.output, png);
+  ImageOutputOptions encoding;
+  encoding.png_bits = scene.image.png_bits;
+  encoding.dpi = scene.image.dpi;
+  FrameOutput output(png_only ? "" : args.output, png, encoding);
   if (!rt && !args.ao.empty() && scene.ao.method != AoMethod::Ray && scene.ao.method != AoMethod::None)
-    throw InputError("--ao " + args.ao + " is a real-time approximation: use it with --backend rt (ref renders "
+    throw UsageError("render", "--ao " + args.ao + " is a real-time approximation: use it with --backend rt (ref renders "
                                          "ray AO)");
   if (rt && !args.ao.empty() && scene.ao.method == AoMethod::Ray)
-    throw InputError("--ao ray is the reference's: use --backend ref, or --ao object|screen|darkening|none with rt");
+    throw UsageError("render", "--ao ray is the reference's: use --backend ref, or --ao object|screen|darkening|none "
+                               "with rt");
   load_scene_structures(scene);
   GeometryStats gstats;
   SceneGeometry geometry = build_geometry(scene, &gstats);
@@ -223,8 +318,9 @@ int run_render(const RenderArgs& args) {
                   rs.bvh_build_s, rs.render_seconds);
     summary = buf;
   }
-  // Metadata for tools that read the EXR: the scene that made it.
+  // Metadata for tools that read the EXR: the scene that made it, the camera, the units.
   frame.metadata["ocular:scene"] = source;
+  add_provenance(scene, camera, &frame);
   output.write(frame);
   if (!args.quiet) {
     if (!any_coverage(frame))
@@ -261,6 +357,15 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)");
   cmd->add_option("--repr", args->repr, "Representation for a structure file: spacefill, sas, sticks, "
                                         "ball-and-stick, gaussian, ses");
+  cmd->add_option("--selection", args->selection,
+                  "Atoms drawn from a structure file (docs/selection-language.md; default: not water)");
+  cmd->add_option("--color", args->color,
+                  "Colors for a structure file: element, chain, residue, bfactor, #rrggbb or a color name");
+  cmd->add_option("--model", args->model, "Model of a structure file (1-based, default 1)");
+  cmd->add_option("--background", args->background,
+                  "Background: #rrggbb, a color name, or transparent (PNG with alpha); default white");
+  cmd->add_option("--png-bits", args->png_bits, "Bits per PNG channel: 8 (default) or 16");
+  cmd->add_option("--dpi", args->dpi, "Resolution written into the PNG and EXR (dots per inch, default 72)");
   cmd->add_option("--ao", args->ao,
                   "Ambient occlusion: ray (ref: true Monte-Carlo), object|screen|darkening (rt approximations), none");
   cmd->add_option("--ao-distance", args->ao_distance, "Occlusion range in A, or inf (unbounded)");

@@ -19,6 +19,7 @@
 
 #include "cli/cli_util.h"
 #include "cli/commands.h"
+#include "cli/report_folder.h"
 #include "common/base/interrupt_cleanup.h"
 #include "cli/progress_bar.h"
 #include "common/base/atomic_file.h"
@@ -118,31 +119,9 @@ int run_validate(const ValidateArgs& args) {
   }
   const auto limit = limit_threads(args.threads);
   // A report folder this run creates is removed again if the run fails or is interrupted
-  // before the report is in it (an existing folder is left as it was).
-  struct NewFolder {
-    std::string path;
-    uint64_t token = 0;
-    bool keep = false;
-    ~NewFolder() {
-      if (!token) return;
-      std::error_code ec;
-      if (!keep) std::filesystem::remove_all(path, ec);
-      unregister_temporary(token);
-    }
-  } new_report_folder;
-  if (!args.report_dir.empty()) {
-    std::error_code ec;
-    const bool existed = std::filesystem::exists(args.report_dir, ec);
-    std::filesystem::create_directories(args.report_dir, ec);
-    if (ec || !std::filesystem::is_directory(args.report_dir))
-      throw InputError("--report " + args.report_dir + ": cannot create the folder" + (ec ? ": " + ec.message() : ""));
-    if (!existed) {
-      new_report_folder.path = args.report_dir;
-      new_report_folder.token = register_temporary(args.report_dir);
-    }
-    // Written into now, so that a folder we cannot write to fails before the work.
-    AtomicFile probe(args.report_dir + "/report.json");
-  }
+  // before the report is in it.
+  std::optional<ReportFolder> report_folder;
+  if (!args.report_dir.empty()) report_folder.emplace(args.report_dir, "--report", "report.json");
 
   // Every scene is read and checked before anything is rendered.
   std::vector<Scene> scenes;
@@ -206,7 +185,7 @@ int run_validate(const ValidateArgs& args) {
   if (!args.report_dir.empty()) {
     write_text_file_atomically(args.report_dir + "/report.json", report.dump(2) + "\n");
     write_text_file_atomically(args.report_dir + "/index.html", validate::html_report(report, pages));
-    new_report_folder.keep = true;
+    report_folder->keep();
     if (!args.quiet) std::fprintf(stderr, "ocular: wrote %s/report.json and %s/index.html\n", args.report_dir.c_str(),
                                   args.report_dir.c_str());
   }

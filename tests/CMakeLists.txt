@@ -11,6 +11,7 @@ target_include_directories(ocular_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ocular_test_support PUBLIC GTest::gtest)
 target_compile_definitions(ocular_test_support PUBLIC
   OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OCULAR_VERSION_FOR_TESTS="${PROJECT_VERSION}"
   OCULAR_BINARY="$<TARGET_FILE:ocular>")
 
 # Libraries per room: what its tests exercise.

@@ -9,6 +9,7 @@
 #include "common/base/atomic_file.h"
 #include "common/base/error.h"
 #include "common/render/image_io.h"
+#include "common/base/hash.h"
 #include "common/scene/scene_json.h"
 
 namespace ocular::validate {
@@ -16,15 +17,6 @@ namespace ocular::validate {
 namespace {
 
 constexpr const char* FORMAT = "ocular reference cache v1";
-
-void fnv1a(uint64_t& h, const std::string& bytes) {
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  h ^= 0xff;  // separator, so that ("ab", "c") and ("a", "bc") differ
-  h *= 1099511628211ull;
-}
 
 std::string read_all(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -49,7 +41,7 @@ std::string program_identity() {
 }  // namespace
 
 std::string reference_key(const Scene& scene, const std::string& options) {
-  uint64_t h = 14695981039346656037ull;
+  uint64_t h = kFnv1aBasis;
   fnv1a(h, FORMAT);
   fnv1a(h, program_identity());
   fnv1a(h, scene_to_json(scene));

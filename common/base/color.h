@@ -17,4 +17,11 @@ float linear_to_srgb(float c);
 // "#rrggbb" (sRGB) -> linear; throws InputError naming `where` on a malformed string.
 Rgb parse_hex_color(const std::string& hex, const std::string& where);
 
+// A named color's sRGB components (0..1): PyMOL's and X11's names (docs/colors.md),
+// matched case-insensitively with blanks, '_' and '-' ignored ("tv_red", "Alice Blue").
+// False when the name is not known.
+bool named_color_srgb(const std::string& name, Rgb* srgb);
+// "#rrggbb" or a color name -> linear; throws InputError naming `where` otherwise.
+Rgb parse_color(const std::string& text, const std::string& where);
+
 }  // namespace ocular

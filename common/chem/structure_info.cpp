@@ -14,38 +14,47 @@ std::string vec3(const Vec3d& v) {
 
 }  // namespace
 
-std::string describe_structure(const Structure& s, const std::vector<Bond>& bonds) {
-  size_t protein = 0, nucleic = 0, water = 0, hetero = 0, hydrogen = 0;
+StructureSummary summarize_structure(const Structure& s, const std::vector<Bond>& bonds) {
+  StructureSummary r;
+  r.atoms = s.atom_count();
   for (uint8_t f : s.flags) {
-    protein += (f & ATOM_PROTEIN) != 0;
-    nucleic += (f & ATOM_NUCLEIC) != 0;
-    water += (f & ATOM_WATER) != 0;
-    hetero += (f & ATOM_HETERO) && !(f & ATOM_WATER);
-    hydrogen += (f & ATOM_HYDROGEN) != 0;
+    r.protein += (f & ATOM_PROTEIN) != 0;
+    r.nucleic += (f & ATOM_NUCLEIC) != 0;
+    r.water += (f & ATOM_WATER) != 0;
+    r.other_hetero += (f & ATOM_HETERO) && !(f & ATOM_WATER);
+    r.hydrogen += (f & ATOM_HYDROGEN) != 0;
   }
-  std::vector<std::string> names;  // distinct, first-appearance order
   for (const Chain& c : s.chains) {
     bool seen = false;
-    for (const std::string& n : names) seen = seen || n == c.name;
-    if (!seen) names.push_back(c.name);
+    for (const std::string& n : r.chain_names) seen = seen || n == c.name;
+    if (!seen) r.chain_names.push_back(c.name);
   }
+  r.residues = s.residues.size();
+  r.segments = s.chains.size();
+  r.bonds = bonds.size();
+  r.bounds = s.bounds();
+  return r;
+}
 
+std::string describe_structure(const Structure& s, const std::vector<Bond>& bonds) {
+  const StructureSummary r = summarize_structure(s, bonds);
+  const std::vector<std::string>& names = r.chain_names;
   std::ostringstream o;
   o << "file: " << s.source << "\n";
   o << "model: " << (s.model.empty() ? "1" : s.model) << "\n";
-  o << "atoms: " << s.atom_count() << " (protein " << protein << ", nucleic " << nucleic
-    << ", water " << water << ", other hetero " << hetero << ", hydrogen " << hydrogen << ")\n";
-  o << "residues: " << s.residues.size() << "\n";
+  o << "atoms: " << r.atoms << " (protein " << r.protein << ", nucleic " << r.nucleic << ", water " << r.water
+    << ", other hetero " << r.other_hetero << ", hydrogen " << r.hydrogen << ")\n";
+  o << "residues: " << r.residues << "\n";
   o << "chains: " << names.size();
   if (!names.empty()) {
     o << " (";
     for (size_t i = 0; i < names.size(); ++i) o << (i ? " " : "") << (names[i].empty() ? "''" : names[i]);
     o << ")";
   }
-  if (s.chains.size() != names.size()) o << " in " << s.chains.size() << " segments";
+  if (r.segments != names.size()) o << " in " << r.segments << " segments";
   o << "\n";
-  o << "bonds: " << bonds.size() << "\n";
-  Bounds3d b = s.bounds();
+  o << "bonds: " << r.bonds << "\n";
+  const Bounds3d& b = r.bounds;
   if (b.empty()) {
     o << "bounding box: empty\n";
   } else {

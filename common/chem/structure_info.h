@@ -20,4 +20,13 @@ namespace ocular {
 // "other hetero" counts HETATM/non-polymer atoms that are not water.
 std::string describe_structure(const Structure& s, const std::vector<Bond>& bonds);
 
+// The same facts as numbers (`ocular info --json`).
+struct StructureSummary {
+  size_t atoms = 0, protein = 0, nucleic = 0, water = 0, other_hetero = 0, hydrogen = 0;
+  size_t residues = 0, bonds = 0, segments = 0;  // segments: chain runs in the file
+  std::vector<std::string> chain_names;          // distinct, in file order
+  Bounds3d bounds;                               // empty for no atoms
+};
+StructureSummary summarize_structure(const Structure& s, const std::vector<Bond>& bonds);
+
 }  // namespace ocular

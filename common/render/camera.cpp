@@ -52,6 +52,39 @@ Ray Camera::generate_ray(double px, double py) const {
   return ray;
 }
 
+std::array<double, 16> Camera::world_to_camera_exr() const {
+  const Vec3d& r = right_;
+  const Vec3d& u = up_;
+  const Vec3d& f = forward_;
+  return {r.x, u.x, f.x, 0,  //
+          r.y, u.y, f.y, 0,  //
+          r.z, u.z, f.z, 0,  //
+          -dot(eye_, r), -dot(eye_, u), -dot(eye_, f), 1};
+}
+
+std::array<double, 16> Camera::world_to_ndc_exr() const {
+  // Camera space to NDC, the inverse of generate_ray's mapping of pixel positions.
+  const double aspect = double(width_) / double(height_);
+  std::array<double, 16> p{};
+  if (projection_ == Projection::Perspective) {
+    p[0] = 0.5 / (tan_half_fov_ * aspect);
+    p[5] = -0.5 / tan_half_fov_;
+    p[8] = 0.5, p[9] = 0.5, p[10] = 1, p[11] = 1;  // w = z: the divide by depth
+  } else {
+    const double h = 0.5 * ortho_height_A_;
+    p[0] = 0.5 / (h * aspect);
+    p[5] = -0.5 / h;
+    p[10] = 1;
+    p[12] = 0.5, p[13] = 0.5, p[15] = 1;
+  }
+  const std::array<double, 16> c = world_to_camera_exr();
+  std::array<double, 16> m{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) m[size_t(4 * i + j)] += c[size_t(4 * i + k)] * p[size_t(4 * k + j)];
+  return m;
+}
+
 namespace {
 
 // View basis for auto-framing: unit forward, right, up.

@@ -1,6 +1,7 @@
 // The camera model shared by both backends: one definition of how pixel (i, j) maps to
 // a ray, so that their images are pixel-aligned (see common/render/frame.h).
 #pragma once
+#include <array>
 #include <vector>
 
 #include "common/scene/scene.h"
@@ -34,6 +35,12 @@ class Camera {
   int height() const { return height_; }
   double fov_deg() const { return fov_deg_; }
   double ortho_height_A() const { return ortho_height_A_; }
+  // OpenEXR's standard camera attributes, 4x4 row-major for row vectors (p' = p M):
+  // worldToCamera maps to a left-handed camera space (x right, y up, z along the view,
+  // origin at the eye, A); worldToNDC to the image plane after the homogeneous divide,
+  // (0, 0) the top-left and (1, 1) the bottom-right corner of the image.
+  std::array<double, 16> world_to_camera_exr() const;
+  std::array<double, 16> world_to_ndc_exr() const;
   // Camera-space vector (x right, y up, z towards the viewer) to world space.
   Vec3d camera_to_world(const Vec3d& v) const { return right_ * v.x + up_ * v.y - forward_ * v.z; }
 

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "common/base/color.h"
+
 namespace ocular {
 
 struct Frame {
@@ -27,6 +29,13 @@ struct Frame {
   std::vector<int32_t> atom_id;  // -1 = no hit
   // Written into the EXR header as string attributes ("ocular:backend", ...).
   std::map<std::string, std::string> metadata;
+  // What RGB was composited over (linear), or none: with `transparent` RGB is premultiplied
+  // by A. Files hold premultiplied RGB either way (image_io.h); set by the backends.
+  Rgb background{1, 1, 1};
+  bool transparent = false;
+  // OpenEXR's worldToCamera and worldToNDC (Camera::world_to_camera_exr): 16 floats,
+  // row-vector convention, or empty.
+  std::vector<float> world_to_camera, world_to_ndc;
 
   size_t pixel_count() const { return size_t(width) * size_t(height); }
   void allocate(int w, int h, bool depth, bool normals, bool ao_planes, bool albedo_plane, bool ids);

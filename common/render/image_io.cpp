@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -247,8 +248,10 @@ void check_exr_attribute(std::ifstream& in, const std::string& name, const std::
 }
 
 // The bytes of pixels a file of `file_bytes` can plausibly hold: no EXR compression packs
-// more than ~1000:1 (deflate's limit), so 4096:1 is generous; 64 MiB at least.
-double max_exr_pixel_bytes(double file_bytes) { return std::max(4096.0 * file_bytes, 64.0 * 1024 * 1024); }
+// more than ~1000:1 (deflate's limit), so 4096:1 is generous; 1 MiB at least. (A 64 MiB
+// floor let a 527-byte file declaring 1058568 x 1 x 14 floats make OpenEXR allocate
+// line buffers of 59 MB each: found by fuzzing.)
+double max_exr_pixel_bytes(double file_bytes) { return std::max(4096.0 * file_bytes, 1024.0 * 1024); }
 
 // Refuses a part whose pixels, or whose decoding buffers, a file this small cannot need:
 // OpenEXR allocates a block of scanlines (up to 256 for DWAB) or a tile per thread when
@@ -325,7 +328,21 @@ std::vector<std::string> exr_channel_names(const Frame& frame) {
 
 namespace {
 
-void write_exr_temporary(const Frame& frame, AtomicFile& file, const std::string& path) {
+std::string background_attribute(const Frame& frame) {
+  if (frame.transparent) return "transparent";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g", double(frame.background.r), double(frame.background.g),
+                double(frame.background.b));
+  return buf;
+}
+
+void add_resolution(OIIO::ImageSpec& spec, double dpi) {
+  spec.attribute("XResolution", float(dpi));
+  spec.attribute("YResolution", float(dpi));
+  spec.attribute("ResolutionUnit", "in");
+}
+
+void write_exr_temporary(const Frame& frame, AtomicFile& file, const std::string& path, const ImageOutputOptions& opt) {
   std::vector<std::string> names;
   std::vector<ChannelSource> sources;
   add_planes(frame, &names, &sources);
@@ -335,33 +352,80 @@ void write_exr_temporary(const Frame& frame, AtomicFile& file, const std::string
   spec.z_channel = frame.z.empty() ? -1 : 4;
   spec.attribute("compression", "zip");
   spec.attribute("oiio:ColorSpace", "Linear");
+  add_resolution(spec, opt.dpi);
   for (const auto& kv : frame.metadata) spec.attribute(kv.first, kv.second);
+  spec.attribute("ocular:background", background_attribute(frame));
+  if (frame.world_to_camera.size() == 16) spec.attribute("worldtocamera", OIIO::TypeMatrix44, frame.world_to_camera.data());
+  if (frame.world_to_ndc.size() == 16) spec.attribute("worldtoNDC", OIIO::TypeMatrix44, frame.world_to_ndc.data());
   const size_t w = size_t(frame.width);
+  // RGB premultiplied by A over no background (OpenEXR's convention, what a compositor's
+  // "over" expects): the background the Frame was composited over is taken out.
+  const Rgb bg = frame.transparent ? Rgb(0, 0, 0) : frame.background;
   write_temporary<float>(file, path, "openexr", spec, [&](int y0, int y1, float* out) {
     for (size_t p = size_t(y0) * w; p < size_t(y1) * w; ++p) {
+      float* px = out;
       for (const ChannelSource& c : sources) {
         const size_t k = p * size_t(c.stride) + size_t(c.offset);
         *out++ = c.f ? c.f[k] : float(c.i[k]);
       }
+      // (Not clamped at 0: read_exr's inverse then gives the Frame back to float rounding.)
+      const float uncovered = 1.0f - px[3];
+      px[0] -= uncovered * bg.r;
+      px[1] -= uncovered * bg.g;
+      px[2] -= uncovered * bg.b;
     }
   });
 }
 
-void write_png_temporary(const Frame& frame, AtomicFile& file, const std::string& path) {
-  OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
+uint16_t to_srgb16(float linear) {
+  if (!(linear > 0)) return 0;  // also NaN
+  const double s = linear_to_srgb(linear);
+  if (s >= 1) return 65535;
+  return uint16_t(std::floor(s * 65535.0 + 0.5));
+}
+
+template <typename T, typename Encode>
+void write_png_pixels(const Frame& frame, AtomicFile& file, const std::string& path, const ImageOutputOptions& opt,
+                      OIIO::TypeDesc type, Encode encode) {
+  // Opaque: RGB as composited over the background. Transparent: RGBA with unassociated
+  // alpha (PNG's convention): the premultiplied color divided by A.
+  const int channels = frame.transparent ? 4 : 3;
+  OIIO::ImageSpec spec(frame.width, frame.height, channels, type);
   spec.attribute("oiio:ColorSpace", "sRGB");
+  if (frame.transparent) {
+    spec.alpha_channel = 3;
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // the values below are unassociated already
+  }
+  add_resolution(spec, opt.dpi);
   for (const auto& kv : frame.metadata) spec.attribute(kv.first, kv.second);
   const size_t w = size_t(frame.width);
-  write_temporary<uint8_t>(file, path, "png", spec, [&](int y0, int y1, uint8_t* out) {
-    for (size_t p = size_t(y0) * w; p < size_t(y1) * w; ++p)
-      for (size_t c = 0; c < 3; ++c) *out++ = to_srgb8(frame.rgba[4 * p + c]);
+  write_temporary<T>(file, path, "png", spec, [&](int y0, int y1, T* out) {
+    for (size_t p = size_t(y0) * w; p < size_t(y1) * w; ++p) {
+      const float* px = &frame.rgba[4 * p];
+      if (!frame.transparent) {
+        for (size_t c = 0; c < 3; ++c) *out++ = encode(px[c]);
+        continue;
+      }
+      const float a = std::clamp(px[3], 0.0f, 1.0f);
+      for (size_t c = 0; c < 3; ++c) *out++ = a > 0 ? encode(px[c] / a) : T(0);
+      *out++ = T(std::floor(double(a) * double(std::numeric_limits<T>::max()) + 0.5));
+    }
   });
+}
+
+void write_png_temporary(const Frame& frame, AtomicFile& file, const std::string& path, const ImageOutputOptions& opt) {
+  if (opt.png_bits == 16)
+    write_png_pixels<uint16_t>(frame, file, path, opt, OIIO::TypeDesc::UINT16, to_srgb16);
+  else
+    write_png_pixels<uint8_t>(frame, file, path, opt, OIIO::TypeDesc::UINT8, to_srgb8);
 }
 
 }  // namespace
 
-FrameOutput::FrameOutput(const std::string& exr_path, const std::string& png_path)
-    : exr_path_(exr_path), png_path_(png_path) {
+FrameOutput::FrameOutput(const std::string& exr_path, const std::string& png_path, const ImageOutputOptions& options)
+    : exr_path_(exr_path), png_path_(png_path), options_(options) {
+  if (options.png_bits != 8 && options.png_bits != 16) throw InputError("PNG depth must be 8 or 16 bits");
+  if (!(options.dpi > 0 && options.dpi <= 1e6)) throw InputError("image resolution must be in (0, 1e6] dots per inch");
   if (!exr_path.empty()) check_output_path(exr_path, ".exr");
   if (!png_path.empty()) check_output_path(png_path, ".png");
   if (!exr_path.empty()) exr_ = std::make_unique<AtomicFile>(exr_path);
@@ -375,8 +439,8 @@ void FrameOutput::write(const Frame& frame) {
   if (png_) check_frame(frame, png_path_);
   // Both temporaries complete before either replaces its target: a failure leaves the
   // old pair (or nothing) and never a new EXR beside an old PNG.
-  if (exr_) write_exr_temporary(frame, *exr_, exr_path_);
-  if (png_) write_png_temporary(frame, *png_, png_path_);
+  if (exr_) write_exr_temporary(frame, *exr_, exr_path_, options_);
+  if (png_) write_png_temporary(frame, *png_, png_path_, options_);
   if (exr_) exr_->commit();
   if (png_) png_->commit();
 }
@@ -472,6 +536,31 @@ Frame read_exr(const std::string& path) {
   for (const auto& p : spec.extra_attribs)
     if (p.type() == OIIO::TypeDesc::STRING && valid_metadata_key(p.name().string()))
       f.metadata[p.name().string()] = p.get_string();
+  // Ocular's files hold premultiplied RGB: composited again over the background they name,
+  // as the Frame was in memory (a file without the attribute is taken as it is).
+  auto bg = f.metadata.find("ocular:background");
+  if (bg != f.metadata.end()) {
+    f.metadata.erase(bg);
+    const std::string text = spec.get_string_attribute("ocular:background");
+    float r = 0, g = 0, b = 0;
+    char extra = 0;
+    if (text == "transparent") {
+      f.transparent = true;
+      f.background = Rgb(0, 0, 0);
+    } else if (std::sscanf(text.c_str(), "%f %f %f %c", &r, &g, &b, &extra) == 3 && std::isfinite(r) &&
+               std::isfinite(g) && std::isfinite(b) && r >= 0 && g >= 0 && b >= 0) {
+      f.background = Rgb(r, g, b);
+      for (size_t p = 0; p < n; ++p) {
+        const float uncovered = 1.0f - f.rgba[4 * p + 3];
+        f.rgba[4 * p + 0] += uncovered * r;
+        f.rgba[4 * p + 1] += uncovered * g;
+        f.rgba[4 * p + 2] += uncovered * b;
+      }
+    } else {
+      throw InputError(path + ": attribute ocular:background \"" + shorten(text, 60) +
+                       "\" is neither \"transparent\" nor three linear components");
+    }
+  }
   check_finite(f, path, true);
   return f;
 }

@@ -23,6 +23,12 @@ std::vector<std::string> exr_channel_names(const Frame& frame);
 
 class AtomicFile;
 
+// How images are encoded (not what they show).
+struct ImageOutputOptions {
+  int png_bits = 8;   // 8 or 16 bits per PNG channel
+  double dpi = 72;    // resolution metadata: PNG pHYs, EXR xDensity
+};
+
 // An EXR and/or PNG output made all-or-nothing. The constructor checks the names and
 // creates both temporaries at once, so an output that cannot be written (missing or
 // read-only folder, a target that is a folder) fails before any rendering; write()
@@ -30,7 +36,7 @@ class AtomicFile;
 // path leaves that file out. Removed on a signal like any AtomicFile.
 class FrameOutput {
  public:
-  FrameOutput(const std::string& exr_path, const std::string& png_path);
+  FrameOutput(const std::string& exr_path, const std::string& png_path, const ImageOutputOptions& options = {});
   ~FrameOutput();
   FrameOutput(const FrameOutput&) = delete;
   FrameOutput& operator=(const FrameOutput&) = delete;
@@ -38,21 +44,29 @@ class FrameOutput {
 
  private:
   std::string exr_path_, png_path_;
+  ImageOutputOptions options_;
   std::unique_ptr<AtomicFile> exr_, png_;
 };
 
 // One-part scanline OpenEXR, 32-bit float channels, ZIP compression; Frame::metadata as
 // string attributes (keys must look like "namespace:name", e.g. "ocular:backend").
+// R G B are premultiplied by A over no background (OpenEXR's convention): the Frame's
+// background is taken out, RGB - (1 - A) * background, and named in the attribute
+// "ocular:background" ("r g b" linear, or "transparent"); worldToCamera/worldToNDC when
+// the Frame has them; xDensity from the resolution.
 // atom_id is stored as float (exact below 2^24; larger ids are rejected).
 void write_exr(const Frame& frame, const std::string& path);
 
-// 8-bit sRGB PNG of the color: RGB only (A is dropped, RGB is already composited over
-// the background), each channel round(255 * clamp(linear_to_srgb(c), 0, 1)), NaN -> 0.
+// sRGB PNG of the color, 8 bits (or 16: ImageOutputOptions), each channel
+// round(max * clamp(linear_to_srgb(c), 0, 1)), NaN -> 0: RGB as composited over the
+// background, or, for a transparent Frame, RGBA with unassociated alpha (RGB / A).
 void write_png(const Frame& frame, const std::string& path);
 
 // Reads an EXR written by write_exr (or any EXR with at least R, G, B): the planes whose
 // channels exist are filled (A defaults to 1 when absent), the others left empty; string
-// attributes named "namespace:name" (other than oiio:/openexr:) become metadata.
+// attributes named "namespace:name" (other than oiio:/openexr:) become metadata; an
+// "ocular:background" attribute sets Frame::background/transparent and composites RGB
+// over it again, as write_exr's Frame had it.
 Frame read_exr(const std::string& path);
 
 }  // namespace ocular

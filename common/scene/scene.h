@@ -97,7 +97,16 @@ struct Material {
 struct ImageSpec {
   int width = 800, height = 600;
   Rgb background{1, 1, 1};         // linear
+  // No background ("background": "transparent"): RGB is composited over black, i.e.
+  // premultiplied by A, and the PNG has an alpha channel. `background` is then black.
+  bool transparent = false;
+  int png_bits = 8;                // 8 or 16 bits per PNG channel
+  double dpi = 72;                 // resolution metadata of the PNG and EXR
 };
+inline void set_transparent_background(ImageSpec* image) {
+  image->transparent = true;
+  image->background = Rgb(0, 0, 0);
+}
 
 struct AoSpec {
   AoMethod method = AoMethod::Ray;

@@ -101,7 +101,15 @@ ColorSpec parse_color(const Node& n) {
     return c;
   }
   if (n.j.is_string()) {
-    parse_color_scheme(SCHEME_NAMES[get_choice(n, SCHEME_NAMES, "color scheme")], &c.scheme);
+    // A scheme name, else a color name (PyMOL/X11) for a uniform color.
+    Rgb named;
+    const std::string& text = n.j.get<std::string>();
+    if (!parse_color_scheme(text, &c.scheme) && named_color_srgb(text, &named)) {
+      c.scheme = ColorScheme::Uniform;
+      c.uniform = get_color(n);
+      return c;
+    }
+    parse_color_scheme(SCHEME_NAMES[get_choice(n, SCHEME_NAMES, "color scheme or color name")], &c.scheme);
     return c;
   }
   if (!n.j.is_object())
@@ -374,10 +382,20 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
     if (auto k = opt(*c, "shininess")) s.material.shininess = get_in_range(*k, 0, 10000);
   }
   if (auto c = opt(n, "image")) {
-    check_keys(*c, {"width", "height", "background"});
+    check_keys(*c, {"width", "height", "background", "png_bits", "dpi"});
     if (auto k = opt(*c, "width")) s.image.width = int(get_integer(*k, 1, MAX_IMAGE_SIZE));
     if (auto k = opt(*c, "height")) s.image.height = int(get_integer(*k, 1, MAX_IMAGE_SIZE));
-    if (auto k = opt(*c, "background")) s.image.background = get_color(*k);
+    if (auto k = opt(*c, "background")) {
+      if (k->j.is_string() && k->j.get<std::string>() == "transparent")
+        set_transparent_background(&s.image);
+      else
+        s.image.background = get_color(*k);
+    }
+    if (auto k = opt(*c, "png_bits")) {
+      s.image.png_bits = int(get_integer(*k, 8, 16));
+      if (s.image.png_bits != 8 && s.image.png_bits != 16) k->fail("expected 8 or 16, got " + describe(k->j));
+    }
+    if (auto k = opt(*c, "dpi")) s.image.dpi = get_in_range(*k, 1e-3, 1e6);
   }
   if (auto c = opt(n, "ao")) {
     check_keys(*c, {"method", "max_distance_A", "volume_resolution", "density_scale_g", "ssao_samples",
@@ -462,8 +480,11 @@ std::string scene_to_json(const Scene& s) {
                    {"diffuse", s.material.diffuse},
                    {"specular", s.material.specular},
                    {"shininess", s.material.shininess}};
-  j["image"] = {
-      {"width", s.image.width}, {"height", s.image.height}, {"background", to_hex(s.image.background)}};
+  j["image"] = {{"width", s.image.width},
+                {"height", s.image.height},
+                {"background", s.image.transparent ? std::string("transparent") : to_hex(s.image.background)},
+                {"png_bits", s.image.png_bits},
+                {"dpi", s.image.dpi}};
   j["ao"] = {
       {"method", to_string(s.ao.method)},
       {"max_distance_A", std::isfinite(s.ao.max_distance_A) ? Json(s.ao.max_distance_A) : Json(nullptr)},

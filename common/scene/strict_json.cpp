@@ -215,8 +215,8 @@ Vec3d get_direction(const Node& n) {
 }
 
 Rgb get_color(const Node& n) {
-  if (!n.j.is_string()) n.fail("expected an sRGB color \"#rrggbb\", got " + describe(n.j));
-  return parse_hex_color(n.j.get<std::string>(), n.where());
+  if (!n.j.is_string()) n.fail("expected an sRGB color \"#rrggbb\" or a color name, got " + describe(n.j));
+  return parse_color(n.j.get<std::string>(), n.where());
 }
 
 size_t get_choice(const Node& n, const std::vector<std::string>& names, const std::string& what) {

@@ -200,6 +200,8 @@ Frame render_reference(const EmbreeScene& scene, const Camera& camera, const Sce
   const AovRequest& aov = settings.aovs;
   Frame frame;
   frame.allocate(camera.width(), camera.height(), aov.depth, aov.normal, aov.ao, aov.albedo, aov.atom_id);
+  frame.background = settings.image.background;  // black when transparent (ImageSpec)
+  frame.transparent = settings.image.transparent;
   const RenderContext ctx{scene,
                           camera,
                           opt,

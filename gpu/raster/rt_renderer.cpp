@@ -180,6 +180,8 @@ Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, co
   const AovRequest& aov = settings.aovs;
   Frame frame;
   frame.allocate(W, H, aov.depth, aov.normal, aov.ao, aov.albedo, aov.atom_id);
+  frame.background = settings.image.background;  // black when transparent (ImageSpec)
+  frame.transparent = settings.image.transparent;
   const size_t n = frame.pixel_count();
   // Host staging buffers persist across renders (fresh pages cost more than the copy).
   std::vector<float>& color = I.staging_color;

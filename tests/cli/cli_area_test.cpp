@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "tests/support/test_paths.h"
@@ -113,6 +114,26 @@ TEST(CliArea, EmptySelectionIsStatedNotAnError) {
   nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["atoms"], 0);
   EXPECT_EQ(j["total_area_A2"], 0.0);
+  EXPECT_NE(r.err.find("selection \"none\" matches no atom"), std::string::npos) << r.err;
+}
+
+// `ocular area --json` is a contract: the same top-level keys whatever the surface, a
+// format_version, counts as integers.
+TEST(CliArea, JsonKeysAreStableAcrossSurfaces) {
+  REQUIRE_AREA_COMMAND();
+  const char* common[] = {"format_version", "structure", "model", "surface", "probe_A", "radii", "selection",
+                          "method", "atoms", "fallback_radii", "total_area_A2", "volume_A3", "time_s"};
+  for (const char* surface : {"vdw", "sas", "ses", "gaussian"}) {
+    CommandResult r = run_ocular("area " + structure("1crn.pdb") + " --surface " + surface + " --json");
+    ASSERT_EQ(r.exit_code, 0) << surface << ": " << r.err;
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    for (const char* k : common) EXPECT_TRUE(j.contains(k)) << surface << " lacks " << k;
+    EXPECT_EQ(j["format_version"], 1) << surface;
+    EXPECT_EQ(j["surface"], surface);
+    EXPECT_TRUE(j["atoms"].is_number_integer() && j["fallback_radii"].is_number_integer()) << surface;
+    EXPECT_TRUE(j["time_s"].is_number() && j["time_s"] >= 0) << surface;
+    EXPECT_EQ(j["volume_A3"].is_number(), std::string(surface) == "ses") << surface;  // exact SES volume only
+  }
 }
 
 TEST(CliArea, BadInputsGiveOneLine) {
@@ -153,6 +174,25 @@ TEST(CliArea, RadiiFileChangesTheArea) {
   ASSERT_EQ(q.exit_code, 0) << q.err;
   EXPECT_EQ(nlohmann::json::parse(q.out)["fallback_radii"], 1);
   EXPECT_NE(q.err.find("warning"), std::string::npos) << q.err;
+}
+
+// FreeSASA's own classifier file (Debian's protor.config) as --radii gives the default
+// (built-in ProtOr) area of the same structure.
+TEST(CliArea, FreeSasaProtorConfigEqualsDefault) {
+  REQUIRE_AREA_COMMAND();
+  const std::string config = "/usr/share/freesasa/protor.config";
+  if (!std::filesystem::exists(config)) GTEST_SKIP() << config << " is absent (Debian package freesasa)";
+  CommandResult d = run_ocular("area " + structure("1ubq.pdb") + " --json");
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  CommandResult c = run_ocular("area " + structure("1ubq.pdb") + " --json --radii " + config);
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const nlohmann::json jd = nlohmann::json::parse(d.out), jc = nlohmann::json::parse(c.out);
+  EXPECT_EQ(jc["radii"], config);
+  EXPECT_EQ(jc["atoms"], jd["atoms"]);
+  EXPECT_EQ(jc["fallback_radii"], 0);
+  const double want = jd["total_area_A2"], got = jc["total_area_A2"];
+  EXPECT_GT(want, 4000.0);
+  EXPECT_NEAR(got, want, 1e-9 * want);
 }
 
 // One atom: the Gaussian surface is the sphere of radius alpha sqrt(-2 ln I); the mesh

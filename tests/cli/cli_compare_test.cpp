@@ -58,6 +58,18 @@ TEST_F(CliCompare, ReportFileAndTable) {
   nlohmann::json rep = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
   EXPECT_EQ(rep["reference"], "a.exr");
   EXPECT_TRUE(rep["metrics"].contains("ssim"));
+  // Pixel counts are integers, as compared_px always was.
+  for (const char* k : {"compared_px", "shared_px", "holes_px", "speckles_px", "nonfinite_px"})
+    EXPECT_TRUE(rep["metrics"][k].is_number_integer()) << k << " " << rep["metrics"][k];
+
+  // A missing report folder is created (as validate does); one whose comparison fails is
+  // removed again.
+  r = run_ocular("compare a.exr b.exr --report new/deeper", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(file_exists(dir_ + "/new/deeper/report.json"));
+  r = run_ocular("compare a.exr small.exr --report failed", dir_);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/failed"));
 }
 
 TEST_F(CliCompare, Errors) {

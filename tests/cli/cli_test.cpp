@@ -8,6 +8,10 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "common/render/frame.h"
+#include "common/render/image_io.h"
 #include "tests/support/test_paths.h"
 
 namespace ocular::test {
@@ -193,6 +197,114 @@ TEST(Cli, FailedRenderKeepsThePreviousImage) {
   CommandResult r = run_ocular("render bad.pdb --size 16x12 --spp 1 -q -o keep.exr", dir);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(fs::file_size(dir + "/keep.exr"), before);
+}
+
+// The render command line structural biologists expect: waters left out by default,
+// --selection, --color, --model, --background transparent (an EXR that composites: RGB
+// premultiplied, (0, 0, 0, 0) where nothing is; a PNG with alpha), and the provenance
+// a compositor reads (worldToCamera/worldToNDC, camera, units, version, scene hash).
+TEST(CliRender, SelectionColorModelBackgroundAndProvenance) {
+  const std::string dir = make_temp_dir("cli_render_flags");
+  const std::string ubq = scenes_dir() + "/structures/1ubq.pdb";  // 602 protein atoms, then 58 waters
+  auto max_id = [](const std::string& path) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) return -2;
+    const OIIO::ImageSpec spec = in->spec();
+    int c = -1;
+    for (int k = 0; k < spec.nchannels; ++k)
+      if (spec.channelnames[size_t(k)] == "atom_id") c = k;
+    std::vector<float> px(spec.image_pixels() * size_t(spec.nchannels));
+    if (c < 0 || !in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data())) return -2;
+    int m = -1;
+    for (size_t p = 0; p < spec.image_pixels(); ++p) m = std::max(m, int(px[p * size_t(spec.nchannels) + size_t(c)]));
+    return m;
+  };
+  CommandResult r = run_ocular("render " + ubq + " --size 160x120 --spp 1 -q -o " + dir + "/default.exr");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GE(max_id(dir + "/default.exr"), 500);
+  EXPECT_LT(max_id(dir + "/default.exr"), 602);  // no water drawn
+  r = run_ocular("render " + ubq + " --selection all --size 160x120 --spp 1 -q -o " + dir + "/all.exr");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GE(max_id(dir + "/all.exr"), 602);  // the waters float around the protein
+  r = run_ocular("render " + ubq + " --selection 'chain A & resi 10-20' --size 160x120 --spp 1 -q -o " + dir +
+                 "/sel.exr");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Frame sel = read_exr(dir + "/sel.exr");
+  int x0 = sel.width, x1 = -1, y0 = sel.height, y1 = -1;
+  for (size_t p = 0; p < sel.pixel_count(); ++p) {
+    if (sel.atom_id[p] < 0) continue;
+    EXPECT_TRUE(sel.atom_id[p] >= 74 && sel.atom_id[p] <= 154) << sel.atom_id[p];  // residues 10-20 only
+    const int x = int(p % size_t(sel.width)), y = int(p / size_t(sel.width));
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  // Framed on what is drawn (not small and off-centre): it spans most of one image
+  // direction and is centred in both.
+  ASSERT_GE(x1, 0);
+  EXPECT_GT(std::max(double(x1 - x0 + 1) / sel.width, double(y1 - y0 + 1) / sel.height), 0.8);
+  EXPECT_NEAR(0.5 * (x0 + x1 + 1), 0.5 * sel.width, 0.15 * sel.width);
+  EXPECT_NEAR(0.5 * (y0 + y1 + 1), 0.5 * sel.height, 0.15 * sel.height);
+
+  r = run_ocular("render " + ubq + " --color hotpink --background transparent --png-bits 16 --dpi 300 --size 160x120 "
+                 "--spp 1 -q -o " + dir + "/t.exr");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto in = OIIO::ImageInput::open(dir + "/t.exr");
+  ASSERT_TRUE(in);
+  const OIIO::ImageSpec spec = in->spec();
+  EXPECT_EQ(spec.get_string_attribute("ocular:background"), "transparent");
+  EXPECT_EQ(std::string(spec.get_string_attribute("ocular:units")).find("Angstrom"), 0u);
+  EXPECT_EQ(spec.get_string_attribute("ocular:version"), std::string(OCULAR_VERSION_FOR_TESTS));
+  EXPECT_EQ(spec.get_string_attribute("ocular:scene_hash").size(), 16u);
+  EXPECT_EQ(spec.get_string_attribute("ocular:camera_projection"), "perspective");
+  for (const char* m : {"worldToCamera", "worldToNDC"}) {
+    const OIIO::ParamValue* p = spec.find_attribute(m);
+    ASSERT_TRUE(p) << m;
+    EXPECT_EQ(p->type(), OIIO::TypeMatrix44) << m;
+  }
+  std::vector<float> px(spec.image_pixels() * size_t(spec.nchannels));
+  ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data()));
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(px[size_t(c)], 0.0f) << c;  // the corner: nothing, (0, 0, 0, 0)
+  in.reset();
+  in = OIIO::ImageInput::open(dir + "/t.png");
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().nchannels, 4);
+  EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT16);
+  EXPECT_NEAR(in->spec().get_float_attribute("XResolution"), 300.0f, 0.01f);
+  in.reset();
+  // hotpink is PyMOL's (1, 0, 0.5): covered pixels are pink, premultiplied (R >= B, no green)
+  const Frame t = read_exr(dir + "/t.exr");
+  for (size_t p = 0; p < t.pixel_count(); ++p)
+    if (t.rgba[4 * p + 3] == 1.0f) {
+      EXPECT_LT(t.rgba[4 * p + 1], 0.5f * t.rgba[4 * p + 0] + 0.05f) << p;
+      break;
+    }
+
+  // --model on a single-model file: 1 works, 2 is refused naming the file.
+  r = run_ocular("render " + ubq + " --model 2 --size 16x16 --spp 1 -q -o " + dir + "/m.exr");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("1ubq.pdb"), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(dir + "/m.exr"));
+  r = run_ocular("render " + ubq + " --model 1 --size 16x16 --spp 1 -q -o " + dir + "/m.exr");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  fs::remove_all(dir);
+}
+
+// `ocular info --json`: the text's facts as one JSON object, counts as integers.
+TEST(CliInfo, JsonHasTheTextsFacts) {
+  CommandResult r = run_ocular("info " + scenes_dir() + "/structures/1ubq.pdb --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["format_version"], 1);
+  EXPECT_EQ(j["atoms"]["total"], 660);
+  EXPECT_EQ(j["atoms"]["protein"], 602);
+  EXPECT_EQ(j["atoms"]["water"], 58);
+  EXPECT_EQ(j["residues"], 134);  // 76 amino acids + 58 waters
+  EXPECT_EQ(j["chains"], nlohmann::json::array({"A"}));
+  EXPECT_TRUE(j["bonds"].is_number_integer());
+  const CommandResult text = run_ocular("info " + scenes_dir() + "/structures/1ubq.pdb");
+  EXPECT_NE(text.out.find("bonds: " + std::to_string(int(j["bonds"])) + "\n"), std::string::npos) << text.out;
+  ASSERT_TRUE(j["bounding_box"].is_object());
+  EXPECT_NEAR(double(j["bounding_box"]["size_A"][0]), double(j["bounding_box"]["max_A"][0]) - double(j["bounding_box"]["min_A"][0]), 1e-9);
 }
 
 }  // namespace

@@ -131,7 +131,7 @@ for key, val, words in [
     ("intensity", "-1", ["$.lights[0].intensity"]),
     ("direction", "[0, 0, 0]", ["$.lights[0].direction", "zero vector"]),
     ("space", '"screen"', ["$.lights[0].space", "unknown light space"]),
-    ("color", '"red"', ["$.lights[0].color"]),
+    ("color", '"reddish"', ["$.lights[0].color", "unknown color"]),
 ]:
     scene_case("light-%s-%s" % (key, "".join(ch for ch in val if ch.isalnum())[:10] or "x"),
                scene(', "lights": [{"%s": %s}]' % (key, val)), words)
@@ -200,14 +200,24 @@ for flag, v, words in [("--spp", "0", ["--spp"]), ("--ao-rays", "0", ["--ao-rays
                        ("--max-memory", "0", ["--max-memory"]), ("--max-memory", "lots", ["--max-memory"]),
                        ("--max-memory", "8Q", ["--max-memory"]), ("--max-input-size", "-1G", ["--max-input-size"])]:
     cli("flag%s-%s" % (flag.replace("-", "_"), "".join(ch for ch in v if ch.isalnum())), "%s %s --size 8x8 -q -o {dir}/o.exr" % (flag, v), 1, words)
-cli("ao-ray-with-rt", "--backend rt --ao ray --size 8x8 -q -o {dir}/o.exr", 1, ["--ao ray"])
+cli("ao-ray-with-rt", "--backend rt --ao ray --size 8x8 -q -o {dir}/o.exr", 2, ["--ao ray", "ocular render --help"])
 cli("out-txt", "-q -o {dir}/o.txt", 1, ["-o", "must end in .exr"])
 cli("out-proc", "--size 8x8 -q -o /proc/x.exr", 1, ["/proc/x.exr", "cannot create a file"])
 cli("out-missing-folder", "--size 8x8 -q -o {dir}/no/such/o.exr", 1, ["does not exist"])
 cli("out-is-folder", "--size 8x8 -q -o {dir}/d.exr", 1, ["d.exr", "is a folder"], setup="mkdir {dir}/d.exr")
 cli("out-readonly-folder", "--size 8x8 -q -o {dir}/ro/o.exr", 1, ["cannot create a file"],
     setup="mkdir {dir}/ro && chmod 555 {dir}/ro && touch {dir}/ro/x 2>/dev/null && echo SKIP-AS-ROOT || true")
-cli("repr-with-scene", "{root}/scenes/crambin_spacefill.json --repr ses -q -o {dir}/o.exr", 1, ["--repr applies"])
+cli("repr-with-scene", "{root}/scenes/crambin_spacefill.json --repr ses -q -o {dir}/o.exr", 2, ["--repr applies"])
+for flag, v in [("--selection", "protein"), ("--color", "chain"), ("--model", "2")]:
+    cli("flag%s-with-scene" % flag.replace("-", "_"), "{root}/scenes/crambin_spacefill.json %s %s -q -o {dir}/o.exr" % (flag, v),
+        2, [flag + " applies", "ocular render --help"])
+for flag, v, words in [("--selection", "chain A & resi", ["selection", "column"]), ("--selection", "resid 1000", ["nothing to render"]),
+                       ("--color", "reddish", ["--color", "reddish"]), ("--color", "uniform", ["--color"]),
+                       ("--background", "#12345", ["--background"]), ("--background", "none", ["--background", "unknown color"]),
+                       ("--model", "0", ["--model"]), ("--model", "7", ["model"]), ("--png-bits", "12", ["--png-bits"]),
+                       ("--dpi", "0", ["--dpi"]), ("--dpi", "nan", ["--dpi"])]:
+    cli("flag%s-%s" % (flag.replace("-", "_"), "".join(ch for ch in v if ch.isalnum())[:12]),
+        "%s %s '%s' --size 8x8 -q -o {dir}/o.exr" % (CRN, flag, v), 1, words)
 cli("input-limit", "%s --max-input-size 1K --size 8x8 -q -o {dir}/o.exr" % CRN, 1, ["1crn.pdb", "larger than the input limit of 1 KiB"])
 
 # ---------------- structure files ----------------
@@ -329,7 +339,7 @@ for reg in ["openexr_untyped_attribute_size_1.7GB", "openexr_string_attribute_si
                                                    "../fuzz/regressions/fuzz_exr/" + reg), "rb").read().hex()}})
 case("compare/band", "compare {dir}/a.exr {dir}/a.exr --band -1", 1, ["--band"], setup=MAKE)
 case("compare/alpha", "compare {dir}/a.exr {dir}/a.exr --alpha 2", 1, ["--alpha"], setup=MAKE)
-case("compare/report-missing-folder", "compare {dir}/a.exr {dir}/a.exr --report {dir}/nope", 1, ["--report", "no such folder"], setup=MAKE)
+case("compare/report-uncreatable-folder", "compare {dir}/a.exr {dir}/a.exr --report /proc/ocular-report", 1, ["--report", "cannot create the folder"], setup=MAKE)
 case("compare/missing-planes-said", "compare {dir}/a.exr {dir}/a.exr", 0, ["has no", "metrics are null"],
      setup=MAKE + " && {ocular} render {dir}/noaov.json -q -o {dir}/a.exr",
      files={"noaov.json": scene(', "aovs": [], "image": {"width": 8, "height": 8}, "render": {"spp": 1}')})

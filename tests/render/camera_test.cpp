@@ -1,7 +1,9 @@
 // The shared camera convention and auto-framing.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "common/render/camera.h"
 #include "common/base/error.h"
@@ -136,6 +138,39 @@ TEST(Camera, FrameSpheresIsTight) {
       // Every sphere is in front of the eye.
       for (const BoundingSphere& s : spheres) EXPECT_GT(dot(s.center - cam.eye(), cam.forward()), s.radius);
     }
+}
+
+// Row vector p (x, y, z, 1) times a 4x4 row-major matrix.
+std::array<double, 4> times(const Vec3d& p, const std::array<double, 16>& m) {
+  std::array<double, 4> r{};
+  const double v[4] = {p.x, p.y, p.z, 1.0};
+  for (int j = 0; j < 4; ++j)
+    for (int k = 0; k < 4; ++k) r[size_t(j)] += v[k] * m[size_t(4 * k + j)];
+  return r;
+}
+
+// OpenEXR's worldToCamera / worldToNDC invert the camera's pixel-to-ray mapping: a point
+// anywhere on the ray through image position (px, py) lands at NDC (px / W, py / H).
+TEST(Camera, ExrMatricesInvertTheRayMapping) {
+  for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
+    const Camera cam(p, Vec3d{1e4 + 3, -20, 7}, Vec3d{1e4 - 5, 4, -30}, Vec3d{0.2, 1, 0.1}, 37.0, 42.0, 640, 360);
+    const auto w2c = cam.world_to_camera_exr();
+    const auto w2n = cam.world_to_ndc_exr();
+    const auto eye = times(cam.eye(), w2c);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(eye[size_t(k)], 0.0, 1e-9);
+    const auto ahead = times(cam.eye() + cam.forward() * 10.0, w2c);  // +z along the view (left-handed)
+    EXPECT_NEAR(ahead[2], 10.0, 1e-9);
+    const auto right = times(cam.eye() + cam.right() * 2.0 + cam.up() * 3.0, w2c);
+    EXPECT_NEAR(right[0], 2.0, 1e-9);
+    EXPECT_NEAR(right[1], 3.0, 1e-9);
+    for (auto [px, py] : {std::pair{0.0, 0.0}, {640.0, 360.0}, {320.0, 180.0}, {17.25, 301.5}, {600.0, 12.0}})
+      for (double t : {1.0, 55.0, 400.0}) {
+        const Ray ray = cam.generate_ray(px, py);
+        const auto h = times(ray.origin + ray.dir * t, w2n);
+        EXPECT_NEAR(h[0] / h[3], px / 640.0, 1e-9) << int(p) << " " << px << " " << t;
+        EXPECT_NEAR(h[1] / h[3], py / 360.0, 1e-9) << int(p) << " " << py << " " << t;
+      }
+  }
 }
 
 }  // namespace

@@ -133,7 +133,11 @@ TEST(ImageIo, ExrReadBackThroughOiioIsBitExact) {
   const char* xyz[] = {"N.X", "N.Y", "N.Z"};
   const char* alb[] = {"albedo.R", "albedo.G", "albedo.B"};
   for (size_t p = 0; p < 6; ++p) {
-    for (size_t c = 0; c < 4; ++c) EXPECT_TRUE(same_bits(at(p, rgba[c]), f.rgba[4 * p + c])) << p << rgba[c];
+    // RGB premultiplied over no background: the Frame's white background taken out.
+    const float a = f.rgba[4 * p + 3];
+    for (size_t c = 0; c < 3; ++c)
+      EXPECT_TRUE(same_bits(at(p, rgba[c]), f.rgba[4 * p + c] - (1.0f - a) * 1.0f)) << p << rgba[c];
+    EXPECT_TRUE(same_bits(at(p, "A"), a)) << p;
     for (size_t c = 0; c < 3; ++c) EXPECT_TRUE(same_bits(at(p, xyz[c]), f.normal[3 * p + c])) << p << xyz[c];
     for (size_t c = 0; c < 3; ++c) EXPECT_TRUE(same_bits(at(p, alb[c]), f.albedo[3 * p + c])) << p << alb[c];
     EXPECT_TRUE(same_bits(at(p, "Z"), f.z[p])) << p;
@@ -145,6 +149,8 @@ TEST(ImageIo, ExrReadBackThroughOiioIsBitExact) {
   EXPECT_EQ(at(5, "Z"), INF);
   EXPECT_EQ(at(5, "atom_id"), -1.0f);
   EXPECT_EQ(at(5, "A"), 0.0f);
+  for (const char* c : {"R", "G", "B"}) EXPECT_EQ(at(5, c), 0.0f) << c;  // not (1, 1, 1, 0): composites cleanly
+  EXPECT_EQ(spec.get_string_attribute("ocular:background"), "1 1 1");
   EXPECT_EQ(at(5, "AO"), 1.0f);
   EXPECT_EQ(at(0, "atom_id"), 16777215.0f);
   in->close();
@@ -161,7 +167,11 @@ TEST(ImageIo, ReadExrRoundTripsEveryPlaneAndTheMetadata) {
   auto bits_equal = [](const std::vector<float>& a, const std::vector<float>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
   };
-  EXPECT_TRUE(bits_equal(g.rgba, f.rgba));
+  // RGB composited again over the background the file names: equal to float rounding.
+  ASSERT_EQ(g.rgba.size(), f.rgba.size());
+  for (size_t k = 0; k < f.rgba.size(); ++k) EXPECT_NEAR(g.rgba[k], f.rgba[k], 1e-6) << k;
+  EXPECT_EQ(g.background, f.background);
+  EXPECT_FALSE(g.transparent);
   EXPECT_TRUE(bits_equal(g.z, f.z));
   EXPECT_TRUE(bits_equal(g.normal, f.normal));
   EXPECT_TRUE(bits_equal(g.ao, f.ao));
@@ -235,6 +245,85 @@ TEST(ImageIo, PngIsEightBitSrgbRgb) {
   }
   // The rest of row 1 is black (rgba 0).
   EXPECT_EQ(px[3 * (256 + 100)], 0);
+  fs::remove_all(dir);
+}
+
+// A transparent Frame (RGB premultiplied, composited over black): the EXR holds it as is
+// and says "transparent"; the PNG is RGBA with unassociated alpha (RGB / A), 8 or 16 bits,
+// and both carry the resolution.
+TEST(ImageIo, TransparentBackgroundPngHasStraightAlphaAndDepthAndDpi) {
+  const std::string dir = test::make_temp_dir("image_io");
+  Frame f;
+  f.allocate(4, 1, false, false, false, false, false);
+  f.transparent = true;
+  f.background = Rgb(0, 0, 0);
+  const float lin = float(linear_for_byte(200));
+  const float alpha[] = {0.0f, 1.0f, 0.5f, 0.25f};
+  for (size_t p = 0; p < 4; ++p) {
+    for (size_t c = 0; c < 3; ++c) f.rgba[4 * p + c] = lin * alpha[p];  // premultiplied
+    f.rgba[4 * p + 3] = alpha[p];
+  }
+  for (int bits : {8, 16}) {
+    ImageOutputOptions opt;
+    opt.png_bits = bits;
+    opt.dpi = 300;
+    const std::string base = dir + "/t" + std::to_string(bits);
+    FrameOutput(base + ".exr", base + ".png", opt).write(f);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);  // the file's values (OIIO premultiplies by default)
+    auto in = OIIO::ImageInput::open(base + ".png", &config);
+    ASSERT_TRUE(in) << OIIO::geterror();
+    const OIIO::ImageSpec spec = in->spec();
+    EXPECT_EQ(spec.nchannels, 4);
+    EXPECT_EQ(spec.format, bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+    EXPECT_NEAR(spec.get_float_attribute("XResolution"), 300.0f, 0.01f);
+    std::vector<float> px(16);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+    const double step = bits == 16 ? 1.0 / 65535 : 1.0 / 255;
+    EXPECT_EQ(px[0], 0.0f);  // nothing there: black, alpha 0
+    EXPECT_EQ(px[3], 0.0f);
+    for (size_t p = 1; p < 4; ++p) {
+      for (size_t c = 0; c < 3; ++c) EXPECT_NEAR(px[4 * p + c], 200.0 / 255, step) << bits << " " << p;
+      EXPECT_NEAR(px[4 * p + 3], alpha[p], step / 2 + 1e-7) << bits << " " << p;
+    }
+    in.reset();
+    Frame g = read_exr(base + ".exr");
+    EXPECT_TRUE(g.transparent);
+    EXPECT_EQ(g.rgba, f.rgba);  // premultiplied in the file and in memory: bit for bit
+  }
+  EXPECT_THROW(FrameOutput(dir + "/x.exr", dir + "/x.png", ImageOutputOptions{12, 72}), InputError);
+  fs::remove_all(dir);
+}
+
+// An opaque background: the file holds RGB - (1 - A) background, which a compositor's
+// "over" turns back into the render over that background.
+TEST(ImageIo, ExrOverItsBackgroundGivesTheRender) {
+  const std::string dir = test::make_temp_dir("image_io");
+  Frame f;
+  f.allocate(3, 1, false, false, false, false, false);
+  f.background = Rgb(0.2f, 0.4f, 0.9f);
+  const float alpha[] = {0.0f, 1.0f, 0.375f};
+  for (size_t p = 0; p < 3; ++p) {
+    const float shade[] = {0.5f, 0.25f, 0.125f};
+    for (size_t c = 0; c < 3; ++c) {
+      const float bg = c == 0 ? 0.2f : c == 1 ? 0.4f : 0.9f;
+      f.rgba[4 * p + c] = alpha[p] * shade[c] + (1 - alpha[p]) * bg;
+    }
+    f.rgba[4 * p + 3] = alpha[p];
+  }
+  write_exr(f, dir + "/o.exr");
+  auto in = OIIO::ImageInput::open(dir + "/o.exr");
+  ASSERT_TRUE(in);
+  std::vector<float> px(12);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
+  for (size_t c = 0; c < 4; ++c) EXPECT_EQ(px[c], 0.0f) << c;  // background pixel: (0, 0, 0, 0)
+  const float shade[] = {0.5f, 0.25f, 0.125f};
+  for (size_t p = 1; p < 3; ++p)
+    for (size_t c = 0; c < 3; ++c) EXPECT_NEAR(px[4 * p + c], alpha[p] * shade[c], 1e-6) << p << c;
+  in.reset();
+  const Frame g = read_exr(dir + "/o.exr");
+  EXPECT_EQ(g.background, f.background);
+  for (size_t k = 0; k < 12; ++k) EXPECT_NEAR(g.rgba[k], f.rgba[k], 1e-6) << k;
   fs::remove_all(dir);
 }
 

@@ -290,4 +290,21 @@ TEST(Representation, RadiiSetsReachThePrimitives) {
 }
 
 }  // namespace
+
+// GroEL has 14 chains (21 with GroES), a capsid 60 and more: no two chains share a color,
+// and neighbours in the file differ clearly (OKLab-free check: linear RGB distance).
+TEST(Representation, ChainColorsDoNotRepeat) {
+  std::vector<Rgb> c;
+  for (size_t i = 0; i < 120; ++i) c.push_back(chain_color(i));
+  auto dist = [](const Rgb& a, const Rgb& b) {
+    return std::sqrt(double((a.r - b.r) * (a.r - b.r) + (a.g - b.g) * (a.g - b.g) + (a.b - b.b) * (a.b - b.b)));
+  };
+  double closest = 1e9;
+  for (size_t i = 0; i < c.size(); ++i)
+    for (size_t j = i + 1; j < c.size(); ++j) closest = std::min(closest, dist(c[i], c[j]));
+  EXPECT_GT(closest, 1e-3);
+  for (size_t i = 0; i + 1 < c.size(); ++i) EXPECT_GT(dist(c[i], c[i + 1]), 0.05) << i;
+  for (const Rgb& k : c) EXPECT_TRUE(k.r >= 0 && k.r <= 1 && k.g >= 0 && k.g <= 1 && k.b >= 0 && k.b <= 1);
+}
+
 }  // namespace ocular

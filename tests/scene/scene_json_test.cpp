@@ -249,7 +249,7 @@ TEST(SceneJson, WrongTypes) {
   EXPECT_EQ(error_of(with(R"(, "image": {"background": "#ff880"})")),
             "scene.json: $.image.background: expected an sRGB color \"#rrggbb\", got \"#ff880\"");
   EXPECT_EQ(error_of(with(R"(, "image": {"background": 16777215})")),
-            "scene.json: $.image.background: expected an sRGB color \"#rrggbb\", got 16777215");
+            "scene.json: $.image.background: expected an sRGB color \"#rrggbb\" or a color name, got 16777215");
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "sas", "selection": 3}])")),
             "scene.json: $.representations[0].selection: expected a string, got 3");
   EXPECT_EQ(error_of(R"({"structures": [7]})"),
@@ -309,7 +309,7 @@ TEST(SceneJson, UnknownNamesListTheValidOnes) {
       "scene.json: $.representations[0].type: unknown representation type \"cartoon\"; valid: \"spacefill\", "
       "\"sas\", \"sticks\", \"ball-and-stick\", \"gaussian\", \"ses\"");
   EXPECT_EQ(error_of(with(R"(, "representations": [{"type": "sas", "color": "chian"}])")),
-            "scene.json: $.representations[0].color: unknown color scheme \"chian\" (did you mean "
+            "scene.json: $.representations[0].color: unknown color scheme or color name \"chian\" (did you mean "
             "\"chain\"?); valid: "
             "\"element\", \"chain\", \"residue\", \"bfactor\", \"uniform\"");
   EXPECT_EQ(
