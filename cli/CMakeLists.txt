@@ -44,3 +44,33 @@ endif()
 # default) and its modules in CMAKE_INSTALL_PREFIX/lib/ocular, where the launcher looks
 # (beside itself first, as in the build tree); kernels and tables are embedded.
 install(TARGETS ocular RUNTIME DESTINATION bin)
+
+# The Python module `ocular` (pybind11, Debian's python3): build/python/ocular*.so;
+# docs/python.md. Skipped with a message when pybind11 or the Python headers are missing,
+# and in sanitizer builds (an ASan extension needs the runtime preloaded into python).
+option(OCULAR_WITH_PYTHON "Build the Python module (pybind11)" ON)
+if(OCULAR_WITH_PYTHON AND NOT OCULAR_SANITIZE)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)  # Debian's, with python3-numpy (not a pyenv one)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    # NO_EXTRAS: no LTO (its serial-LTRANS warning) and no strip; symbols hidden as pybind11 wants.
+    pybind11_add_module(ocular_python MODULE NO_EXTRAS python/ocular_python.cpp)
+    set_target_properties(ocular_python PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+    set_target_properties(ocular_python PROPERTIES OUTPUT_NAME ocular
+                          LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+    target_include_directories(ocular_python PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(ocular_python PRIVATE ocular_ref ocular_areas)
+    if(OCULAR_WITH_RT)
+      target_link_libraries(ocular_python PRIVATE ocular_rt)
+      target_compile_definitions(ocular_python PRIVATE OCULAR_WITH_RT=1)
+    endif()
+    set(OCULAR_PYTHON_MODULE_DIR ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)
+    set(OCULAR_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
+  else()
+    message(STATUS "Ocular: the Python module is not built (pybind11-dev, python3-dev needed)")
+  endif()
+endif()

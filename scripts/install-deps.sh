@@ -13,6 +13,7 @@ PKGS=(
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libegl-dev libopengl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
   tachyon freesasa pymol
+  pybind11-dev python3-dev python3-numpy
   clang-14 libclang-rt-14-dev llvm-14
 )
 missing=()

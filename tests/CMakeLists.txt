@@ -75,3 +75,10 @@ foreach(room ${OCULAR_TEST_ROOMS})
     endif()
   endforeach()
 endforeach()
+
+# The Python module (cli/python): unittest with Debian's python3, when it is built.
+if(OCULAR_PYTHON_MODULE_DIR)
+  add_test(NAME python_module COMMAND ${OCULAR_PYTHON_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python -v)
+  set_tests_properties(python_module PROPERTIES LABELS fast TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${OCULAR_PYTHON_MODULE_DIR};OCULAR_BINARY=$<TARGET_FILE:ocular>;OCULAR_SOURCE_DIR=${PROJECT_SOURCE_DIR};OCULAR_PYTHON=${OCULAR_PYTHON_EXECUTABLE}")
+endif()
