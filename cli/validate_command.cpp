@@ -1,6 +1,6 @@
 // `ocular validate SCENE... [--report DIR] [--scale F] [--methods LIST] [--target-error E]
 //  [--max-spp N] [--seed S] [--threads T] [--fault camera-shift|ao-one]
-//  [--reference-cache DIR] [--no-areas] [--no-peer] [--peer-slices N] [--quiet]`:
+//  [--reference-cache DIR] [--no-areas] [--no-peer] [--peer-slices N] [--trade] [--quiet]`:
 // every scene through the validation harness (validate/scene_validation.h); a summary
 // line per scene and method on stdout; DIR/report.json and DIR/index.html when asked.
 // Exit 5 when any "expect" bound of any scene is violated (each is named on stderr).
@@ -44,7 +44,7 @@ struct ValidateArgs {
   int threads = 0;
   std::string fault = "none";
   std::string reference_cache;
-  bool no_areas = false, no_peer = false;
+  bool no_areas = false, no_peer = false, trade = false;
   int peer_slices = 100;
   bool quiet = false;
 };
@@ -107,6 +107,7 @@ int run_validate(const ValidateArgs& args) {
   opt.only_methods = parse_methods(args.methods);
   opt.reference_cache_dir = args.reference_cache;
   opt.areas = !args.no_areas;
+  opt.trade = args.trade;
   opt.area_options.peer = !args.no_peer;
   if (args.peer_slices < 1 || args.peer_slices > 100000) throw InputError("--peer-slices must be between 1 and 100000");
   opt.area_options.peer_slices = args.peer_slices;
@@ -154,6 +155,7 @@ int run_validate(const ValidateArgs& args) {
       {"fault", validate::to_string(opt.fault)},
       {"reference_cache", args.reference_cache},
       {"areas", !args.no_areas},
+      {"trade", args.trade},
       {"peer", !args.no_peer},
       {"peer_slices", args.peer_slices}};
   report["scenes"] = nlohmann::json::array();
@@ -219,6 +221,9 @@ Runner add_validate_command(CLI::App& app) {
   cmd->add_flag("--no-areas", args->no_areas, "Leave out the surface areas (exact vs FreeSASA)");
   cmd->add_flag("--no-peer", args->no_peer, "Surface areas without the FreeSASA peer");
   cmd->add_option("--peer-slices", args->peer_slices, "FreeSASA Lee-Richards slices per atom")->capture_default_str();
+  cmd->add_flag("--trade", args->trade,
+                "Also measure the speed/accuracy trade: every rt method across its parameters and the reference at "
+                "growing spp, timed and compared with the converged reference (report \"trade\", plotted in the HTML)");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar and no table");
   return [args] { return run_validate(*args); };
 }

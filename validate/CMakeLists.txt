@@ -10,6 +10,7 @@ if(OCULAR_WITH_RT)
   add_library(ocular_validate STATIC
     reference_cache.cpp
     scene_validation.cpp
+    trade_sweep.cpp
   )
   target_link_libraries(ocular_validate
     PUBLIC ocular_areas ocular_report ocular_metrics ocular_ref ocular_rt nlohmann_json::nlohmann_json)

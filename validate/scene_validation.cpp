@@ -21,6 +21,7 @@
 #include "validate/report/metrics_json.h"
 #include "validate/report/png_data_uri.h"
 #include "validate/reference_cache.h"
+#include "validate/trade_sweep.h"
 
 namespace ocular::validate {
 
@@ -303,6 +304,11 @@ SceneValidation validate_scene(Scene scene, const std::string& name, const std::
     hm.heat_maps = heat_maps(ref, test, d, flip);
     if (!d.ao_diff.empty()) hm.ao_error = histogram(d.ao_diff, -0.5, 0.5, 50);
     out.html.methods.push_back(std::move(hm));
+  }
+  if (opt.trade && opt.fault == Fault::None) {
+    if (!ref_backend) ref_backend = std::make_unique<ref::Backend>();
+    j["trade"] = trade_sweep(geometry, camera, rt_camera, scene, methods, ref, ro,
+                             ref_stats.value("max_spp_taken", ro.spp), *ref_backend, rt);
   }
   if (!geometry.gaussian_surfaces.empty()) {
     if (!ref_backend) ref_backend = std::make_unique<ref::Backend>();

@@ -36,6 +36,7 @@ struct ValidationOptions {
   Fault fault = Fault::None;
   std::string reference_cache_dir;        // non-empty: validate/reference_cache.h
   bool areas = true;                      // the report's "areas" section (validate/areas/surface_areas.h)
+  bool trade = false;                     // the report's "trade" section (validate/trade_sweep.h)
   AreaOptions area_options;
   Interrupter* interrupter = nullptr;     // reference progress
 };

@@ -82,14 +82,20 @@ py::array_t<bool> select_atoms(const Structure& s, const std::string& expr) {
   return a;
 }
 
-// The scene for one structure and one representation, as `ocular render FILE` makes it.
-Scene structure_scene(const StructurePtr& s, const std::string& repr, const std::string& selection,
-                      const std::string& color) {
+// A scene of one loaded structure and the representation `r`.
+Scene one_structure_scene(const StructurePtr& s, const Representation& r) {
   Scene scene;
   StructureSource src;
   src.path = s->source;
   src.data = s;
   scene.structures.push_back(src);
+  scene.representations.push_back(r);
+  return scene;
+}
+
+// The scene for one structure and one representation, as `ocular render FILE` makes it.
+Scene structure_scene(const StructurePtr& s, const std::string& repr, const std::string& selection,
+                      const std::string& color) {
   Representation r;
   if (!parse_repr_type(repr, &r.type))
     throw InputError("repr '" + repr + "': expected spacefill, sas, sticks, ball-and-stick, gaussian or ses");
@@ -100,8 +106,7 @@ Scene structure_scene(const StructurePtr& s, const std::string& repr, const std:
     r.color.scheme = ColorScheme::Uniform;
     r.color.uniform = parse_color(color, "color");
   }
-  scene.representations.push_back(r);
-  return scene;
+  return one_structure_scene(s, r);
 }
 
 // A rendered Frame, its planes as numpy arrays (rows from the top).
@@ -182,11 +187,6 @@ PyFrame render(py::object source, const std::string& backend, py::object size, i
 py::dict area(py::object source, const std::string& surface, double probe_A, const std::string& radii,
               const std::string& selection, bool per_atom) {
   StructurePtr s = py::isinstance<py::str>(source) ? load(source.cast<std::string>(), 1) : source.cast<StructurePtr>();
-  Scene scene;
-  StructureSource src;
-  src.path = s->source;
-  src.data = s;
-  scene.structures.push_back(src);
   Representation r;
   if (surface == "vdw") r.type = ReprType::Spacefill, probe_A = 0;
   else if (surface == "sas") r.type = ReprType::Sas;
@@ -197,7 +197,7 @@ py::dict area(py::object source, const std::string& surface, double probe_A, con
   r.selection = selection;
   r.radii = radii;
   r.probe_radius_A = probe_A;
-  scene.representations.push_back(r);
+  const Scene scene = one_structure_scene(s, r);
   validate::MeasureOptions opt;
   opt.per_atom = per_atom;
   validate::SurfaceMeasure m;

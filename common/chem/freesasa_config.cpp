@@ -12,19 +12,13 @@
 namespace ocular {
 namespace {
 
-std::string upper(const std::string& s) {
-  std::string u = s;
-  for (char& c : u) c = char(std::toupper(static_cast<unsigned char>(c)));
-  return u;
-}
+std::string upper(const std::string& s) { return ascii_upper(s); }
 
-// One non-blank line: its number and its words, comment removed.
-struct Line {
-  int number;
-  std::vector<std::string> words;
-};
+using Line = RadiusFileLine;
 
-std::vector<Line> split_lines(const std::string& text) {
+}  // namespace
+
+std::vector<RadiusFileLine> radius_file_lines(const std::string& text) {
   std::vector<Line> out;
   std::istringstream in(text);
   std::string line;
@@ -42,6 +36,8 @@ std::vector<Line> split_lines(const std::string& text) {
   return out;
 }
 
+namespace {
+
 std::string field_count(const std::vector<std::string>& words) {
   return "(3 fields), got " + std::to_string(words.size());
 }
@@ -49,7 +45,7 @@ std::string field_count(const std::vector<std::string>& words) {
 }  // namespace
 
 bool looks_like_freesasa_config(const std::string& text) {
-  for (const Line& l : split_lines(text)) {
+  for (const Line& l : radius_file_lines(text)) {
     const std::string& w = l.words[0];
     if (w == "types:" || w == "atoms:" || w == "name:") return true;
   }
@@ -72,7 +68,7 @@ RadiiTable parse_freesasa_config(const std::string& text, const std::string& nam
   std::vector<Line> atom_lines;
   Section section = Section::None;
   int types_header = 0, atoms_header = 0, name_line = 0;
-  for (Line l : split_lines(text)) {
+  for (Line l : radius_file_lines(text)) {
     std::vector<std::string>& w = l.words;
     if (w[0] == "name:") {
       if (name_line)

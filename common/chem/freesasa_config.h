@@ -28,10 +28,19 @@
 // entries). FreeSASA itself warns about and skips duplicates; Ocular refuses them.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "common/chem/protor_radii.h"
 
 namespace ocular {
+
+// One non-blank line of a radius file: its 1-based number and its blank-separated words,
+// a '#' comment removed (both formats, protor_radii.h and this one, read lines so).
+struct RadiusFileLine {
+  int number;
+  std::vector<std::string> words;
+};
+std::vector<RadiusFileLine> radius_file_lines(const std::string& text);
 
 // Whether `text` is in FreeSASA's format: some line (comments aside) starts with the
 // word "types:", "atoms:" or "name:".

@@ -19,11 +19,7 @@ namespace ocular {
 
 namespace {
 
-std::string upper(const std::string& s) {
-  std::string u = s;
-  for (char& c : u) c = char(std::toupper(static_cast<unsigned char>(c)));
-  return u;
-}
+std::string upper(const std::string& s) { return ascii_upper(s); }
 
 // ProtOr classes and radii (Tsai et al. 1999, Table 2; the extra classes as FreeSASA 2.1's
 // protor.config defines them).
@@ -183,18 +179,9 @@ RadiiTable parse_radii_table(const std::string& text, const std::string& name_fo
   RadiiTable t;
   t.source = name_for_messages;
   std::map<std::pair<std::string, std::string>, int> first_line;
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    size_t hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    std::istringstream fields(line);
-    std::vector<std::string> f;
-    std::string w;
-    while (fields >> w) f.push_back(w);
-    if (f.empty()) continue;
+  for (const RadiusFileLine& l : radius_file_lines(text)) {
+    const int line_no = l.number;
+    const std::vector<std::string>& f = l.words;
     if (f.size() != 3)
       throw InputError(name_for_messages, line_no,
                        "expected 'RESNAME ATOMNAME RADIUS' (3 fields), got " + std::to_string(f.size()));

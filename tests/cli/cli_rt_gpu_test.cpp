@@ -78,11 +78,13 @@ TEST(CliRt, EveryAoMethodRendersAlignedWithTheReference) {
 
 TEST(CliRt, MismatchedAoAndBackendAreErrors) {
   const std::string dir = make_temp_dir("cli_rt_err");
+  // Contradicting flags are usage errors (exit 2) pointing to the subcommand's help.
   CommandResult r = run_ocular("render --ao screen -q", dir);
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--backend rt"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("see 'ocular render --help'"), std::string::npos) << r.err;
   r = run_ocular("render --backend rt --ao ray -q", dir);
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--ao ray"), std::string::npos) << r.err;
   r = run_ocular("render --backend rt --ao ssao -q", dir);
   EXPECT_EQ(r.exit_code, 1);

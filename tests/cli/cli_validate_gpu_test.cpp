@@ -165,5 +165,50 @@ TEST_F(CliValidate, BadInput) {
   EXPECT_EQ(run_ocular("validate", dir_).exit_code, 2);
 }
 
+// --trade: every method across its parameters and the reference at growing spp, timed and
+// compared with the converged reference; the Pareto front, the advice, the plot.
+TEST_F(CliValidate, TradeMeasuresEveryParameterAndPlotsIt) {
+  CommandResult r = run_ocular("validate ok.json --trade --no-areas --report out -q", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json rep = nlohmann::json::parse(read_text(dir_ + "/out/report.json"));
+  const nlohmann::json& t = rep["scenes"][0]["trade"];
+  size_t object = 0, none = 0, ref = 0, front = 0;
+  int last_spp = 0;
+  double last_err = 1e9;
+  for (const nlohmann::json& p : t["points"]) {
+    EXPECT_GT(double(p["time_s"]), 0.0) << p;
+    ASSERT_TRUE(p["ao_mae"].is_number()) << p;
+    EXPECT_TRUE(p["flip_mean"].is_number()) << p;
+    if (p["ao_method"] == "object") ++object;
+    if (p["ao_method"] == "none") ++none;
+    if (p["backend"] == "ref") {
+      ++ref;
+      const int spp = p["params"]["spp"];
+      EXPECT_EQ(spp, last_spp ? 2 * last_spp : 1);
+      EXPECT_LT(double(p["ao_mae"]), last_err * 1.2) << "the reference converges";
+      last_spp = spp, last_err = p["ao_mae"];
+    }
+    front += p["pareto"].get<bool>();
+  }
+  EXPECT_EQ(object, 5u);  // volume_resolution 4 .. 64
+  EXPECT_EQ(none, 1u);
+  EXPECT_GE(ref, 3u);
+  EXPECT_GE(front, 1u);
+  ASSERT_EQ(t["advice"].size(), 4u);
+  // Fastest within each budget: no measured point is faster and within it.
+  for (const nlohmann::json& a : t["advice"]) {
+    if (a["use"].is_null()) continue;
+    for (const nlohmann::json& p : t["points"]) {
+      if (double(p["ao_mae"]) <= double(a["ao_mae_budget"])) {
+        EXPECT_GE(double(p["time_s"]), double(a["use"]["time_s"]));
+      }
+    }
+  }
+  const std::string html = read_text(dir_ + "/out/index.html");
+  EXPECT_NE(html.find("<svg class=\"trade\""), std::string::npos);
+  EXPECT_NE(html.find("Pareto front"), std::string::npos);
+  EXPECT_NE(html.find("for AO MAE &le; 0.05"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ocular::test

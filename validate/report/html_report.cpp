@@ -1,4 +1,5 @@
 #include "validate/report/html_report.h"
+#include "validate/report/trade_plot.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,11 +15,7 @@ namespace {
 
 using Json = nlohmann::json;
 
-std::string fmt(double v, const char* f = "%.4g") {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+std::string fmt(double v, const char* f = "%.4g") { return html_number(v, f); }
 
 std::string css_color(const uint8_t c[3]) {
   char buf[16];
@@ -54,7 +51,9 @@ std::string colorbar_svg(const ColorBar& bar) {
 
 std::string figure(const HtmlFigure& f) {
   std::ostringstream s;
-  s << "<figure><img src=\"" << f.data_uri << "\" alt=\"" << html_escape(f.caption) << "\"><figcaption>"
+  // Clickable: the full-size image in a new tab.
+  s << "<figure><a href=\"" << f.data_uri << "\" target=\"_blank\"><img src=\"" << f.data_uri << "\" alt=\""
+    << html_escape(f.caption) << "\"></a><figcaption>"
     << html_escape(f.caption) << "</figcaption>" << colorbar_svg(f.bar) << "</figure>";
   return s.str();
 }
@@ -214,7 +213,7 @@ const char* STYLE = R"(body{font-family:sans-serif;margin:1.5em;color:#222}
 h1{font-size:1.5em}h2{border-bottom:2px solid #ccc;padding-top:.6em}h3{margin-bottom:.3em}
 .verdict{font-weight:bold;padding:.15em .5em;border-radius:4px}.ok{background:#c8eec8}.bad{background:#f6c4c4}
 .row{display:flex;flex-wrap:wrap;gap:10px;align-items:flex-start}
-figure{margin:0;text-align:center}figure img{max-width:320px;image-rendering:pixelated;border:1px solid #bbb;display:block}
+figure{margin:0;text-align:center}figure img{max-width:480px;image-rendering:pixelated;border:1px solid #bbb;display:block}
 figcaption{font-size:.8em;color:#444}svg.bar{display:block;margin:auto}
 table.metrics{border-collapse:collapse;font-size:.85em;margin:.5em 0}
 table.metrics td,table.metrics th{border:1px solid #ccc;padding:2px 8px;text-align:right}
@@ -224,6 +223,12 @@ pre{background:#f6f6f6;padding:.6em;font-size:.75em;max-height:28em;overflow:aut
 ul.viol{color:#a00}table.grid td{vertical-align:top;padding:2px}table.grid th{font-size:.85em})";
 
 }  // namespace
+
+std::string html_number(double v, const char* format) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
 
 std::string html_escape(const std::string& s) {
   std::string out;
@@ -273,8 +278,8 @@ std::string html_report(const Json& report, const std::vector<HtmlScene>& scenes
   s << "<p>Reference (<code>ref</code>, Embree, Monte-Carlo AO with standard error) against the real-time backend "
        "(<code>rt</code>) for every AO method of each scene. Metrics: <code>docs/report-format.md</code>; "
        "the same numbers are in <code>report.json</code>.</p>\n";
-  s << "<table class=\"metrics\"><tr><th>scene</th><th>method</th><th>verdict</th><th>ao_mae</th><th>coverage_iou</th>"
-       "<th>time_ref_s</th><th>time_rt_s</th></tr>";
+  s << "<table class=\"metrics\"><tr><th>scene</th><th>method</th><th>verdict</th><th>ao_mae (AO, 0..1)</th>"
+       "<th>coverage_iou (0..1)</th><th>time_ref_s (s)</th><th>time_rt_s (s)</th></tr>";
   for (const Json& sc : report["scenes"])
     for (const Json& m : sc["methods"])
       s << "<tr><td><a href=\"#" << html_escape(sc["name"].get<std::string>()) << "\">"
@@ -314,6 +319,12 @@ std::string html_report(const Json& report, const std::vector<HtmlScene>& scenes
         s << "</tr>";
       }
       s << "</table>";
+    }
+    if (sc.contains("trade")) {
+      s << "<h3>Speed/accuracy trade</h3><p>Every real-time method across its parameters and the reference at "
+           "growing sample counts, each timed and compared with the converged reference (hover a point for its "
+           "parameters). The fastest measured configuration for each AO error:</p>"
+        << trade_advice_html(sc["trade"]) << trade_svg(sc["trade"]) << "\n";
     }
     // Side by side: one row per AOV, the reference first, then every method.
     s << "<h3>Images</h3><table class=\"grid\"><tr><th>ref</th>";

@@ -55,4 +55,7 @@ Histogram histogram(const std::vector<float>& v, double lo, double hi, int bins)
 // "&<>\"'" escaped for HTML text and attribute values.
 std::string html_escape(const std::string& s);
 
+// `v` printed with a printf format ("%.4g"), for the page's tables and plots.
+std::string html_number(double v, const char* format = "%.4g");
+
 }  // namespace ocular::validate
