@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   std::string tried;
   void* module = nullptr;
   for (const std::string& candidate : {dir + "/" + file, dir + "/../lib/ocular/" + file}) {
-    module = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+    module = ::dlopen(candidate.c_str(), RTLD_LAZY | RTLD_LOCAL);  // lazy: bind only what runs
     if (module) break;
     const char* why = ::dlerror();
     tried += (tried.empty() ? "" : "; ") + std::string(why ? why : candidate.c_str());
