@@ -7,5 +7,5 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)" --target ocular
-cmake --install build   # /usr/local/bin/ocular, so that the README's bare `ocular` works
-ocular render -o ocular.exr
+cmake --install build --prefix /usr/local   # /usr/local/bin/ocular: the README's bare `ocular`
+/usr/local/bin/ocular render -o ocular.exr
