@@ -28,7 +28,8 @@ TEST(NamedColor, PymolAndX11NamesNormalized) {
   }
   ASSERT_TRUE(named_color_srgb("DarkSlateGray4", &c));  // X11 variants: 82 139 139
   EXPECT_NEAR(c.r, 82.0 / 255.0, 1e-6);
-  for (const char* unknown : {"", "reddish", "transparent", "#ff0000", std::string(200, 'a').c_str()})
+  for (const std::string& unknown : {std::string(), std::string("reddish"), std::string("transparent"),
+                                     std::string("#ff0000"), std::string(200, 'a')})
     EXPECT_FALSE(named_color_srgb(unknown, &c)) << unknown;
 }
 
