@@ -1,11 +1,15 @@
 // End-to-end tests of the `ocular` command line: outputs, and one clear line (with a
 // non-zero exit and no output file) for every kind of bad input.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -305,6 +309,32 @@ TEST(CliInfo, JsonHasTheTextsFacts) {
   EXPECT_NE(text.out.find("bonds: " + std::to_string(int(j["bonds"])) + "\n"), std::string::npos) << text.out;
   ASSERT_TRUE(j["bounding_box"].is_object());
   EXPECT_NEAR(double(j["bounding_box"]["size_A"][0]), double(j["bounding_box"]["max_A"][0]) - double(j["bounding_box"]["min_A"][0]), 1e-9);
+}
+
+// The launcher: help and version without loading a module, each subcommand's help from its
+// module, and a missing module named with exit 3 (a copy of the launcher alone).
+TEST(CliLauncher, HelpVersionAndAMissingModule) {
+  CommandResult r = run_ocular("--help");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* sub : {"render", "info", "compare", "validate", "area", "--max-memory"})
+    EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
+  r = run_ocular("--version");
+  EXPECT_EQ(r.out, "ocular " + std::string(OCULAR_VERSION_FOR_TESTS) + "\n");
+  r = run_ocular("--max-memory 8G render --help");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("--selection"), std::string::npos);
+  EXPECT_EQ(run_ocular("--bogus").exit_code, 2);
+
+  const std::string dir = make_temp_dir("cli_launcher");
+  fs::copy_file(ocular_binary(), dir + "/ocular");
+  const std::string cmd = dir + "/ocular info " + scenes_dir() + "/structures/1crn.pdb > /dev/null 2> " + dir + "/err";
+  const int status = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 3) << status;
+  std::ifstream in(dir + "/err");
+  const std::string err((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(err.find("cannot load the 'info' module (ocular-info.so)"), std::string::npos) << err;
+  EXPECT_EQ(count_lines(err), 1u) << err;
+  fs::remove_all(dir);
 }
 
 }  // namespace
