@@ -12,7 +12,6 @@
 namespace ocular {
 namespace {
 
-std::string upper(const std::string& s) { return ascii_upper(s); }
 
 using Line = RadiusFileLine;
 
@@ -123,8 +122,8 @@ RadiiTable parse_freesasa_config(const std::string& text, const std::string& nam
                            (types_header ? "not defined in the 'types:' section on line " + std::to_string(types_header)
                                          : std::string("the file has no 'types:' section")) +
                            ")");
-    const std::string residue = upper(w[0]) == "ANY" ? "*" : upper(w[0]);
-    auto key = std::make_pair(residue, upper(w[1]));
+    const std::string residue = ascii_upper(w[0]) == "ANY" ? "*" : ascii_upper(w[0]);
+    auto key = std::make_pair(residue, ascii_upper(w[1]));
     auto [it, inserted] = first_line.emplace(key, l.number);
     if (!inserted)
       throw InputError(file, l.number,

@@ -19,7 +19,6 @@ namespace ocular {
 
 namespace {
 
-std::string upper(const std::string& s) { return ascii_upper(s); }
 
 // ProtOr classes and radii (Tsai et al. 1999, Table 2; the extra classes as FreeSASA 2.1's
 // protor.config defines them).
@@ -129,9 +128,9 @@ const ClassTable& class_table() {
 
 std::string protor_class(const std::string& residue_name, const std::string& atom_name) {
   const ClassTable& t = class_table();
-  auto r = t.find(upper(residue_name));
+  auto r = t.find(ascii_upper(residue_name));
   if (r == t.end()) return "";
-  auto a = r->second.find(upper(atom_name));
+  auto a = r->second.find(ascii_upper(atom_name));
   return a == r->second.end() ? "" : a->second;
 }
 
@@ -150,14 +149,14 @@ std::vector<std::pair<std::string, std::string>> protor_table_atoms() {
 }
 
 bool RadiiTable::add(const std::string& residue_name, const std::string& atom_name, double radius_A) {
-  std::string r = upper(residue_name), a = upper(atom_name);
+  std::string r = ascii_upper(residue_name), a = ascii_upper(atom_name);
   if (r == "*") return wildcard_.emplace(a, radius_A).second;
   return exact_.emplace(std::make_pair(r, a), radius_A).second;
 }
 
 std::optional<double> RadiiTable::lookup(const std::string& residue_name, const std::string& atom_name) const {
-  std::string a = upper(atom_name);
-  auto e = exact_.find({upper(residue_name), a});
+  std::string a = ascii_upper(atom_name);
+  auto e = exact_.find({ascii_upper(residue_name), a});
   if (e != exact_.end()) return e->second;
   auto w = wildcard_.find(a);
   if (w != wildcard_.end()) return w->second;
@@ -186,7 +185,7 @@ RadiiTable parse_radii_table(const std::string& text, const std::string& name_fo
       throw InputError(name_for_messages, line_no,
                        "expected 'RESNAME ATOMNAME RADIUS' (3 fields), got " + std::to_string(f.size()));
     const double r = parse_table_radius(f[2], name_for_messages, line_no);
-    auto key = std::make_pair(upper(f[0]), upper(f[1]));
+    auto key = std::make_pair(ascii_upper(f[0]), ascii_upper(f[1]));
     auto [it, inserted] = first_line.emplace(key, line_no);
     if (!inserted)
       throw InputError(name_for_messages, line_no,

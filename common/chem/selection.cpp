@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "common/base/error.h"
+#include "common/base/text.h"
 #include "common/chem/element_data.h"
 #include "common/chem/selection_lexer.h"
 
@@ -24,11 +25,6 @@ using selection_detail::CmpOp;
 using selection_detail::NumberParse;
 using selection_detail::Token;
 
-std::string to_upper(std::string s) {
-  for (char& c : s)
-    if (c >= 'a' && c <= 'z') c = char(c - 'a' + 'A');
-  return s;
-}
 char upper(char c) { return c >= 'a' && c <= 'z' ? char(c - 'a' + 'A') : c; }
 
 // Glob match: '*' any run (also empty), '?' exactly one character. `fold`: ASCII
@@ -352,7 +348,7 @@ class Parser {
         p.text = v.value;
         p.glob = p.text.find_first_of("*?") != std::string::npos;
       }
-      if (!is_chain) p.text = to_upper(p.text);
+      if (!is_chain) p.text = ascii_upper(p.text);
       n.patterns.push_back(std::move(p));
     }
     check_list_end(key, n.patterns.size(),
@@ -364,7 +360,7 @@ class Parser {
     while (at_value()) {
       const Token& v = tokens_[pos_++];
       const int z = element_from_symbol(v.value);
-      if (z == 0 && to_upper(v.value) != "X") error("unknown element '" + v.value + "'", v);
+      if (z == 0 && ascii_upper(v.value) != "X") error("unknown element '" + v.value + "'", v);
       n.elements.push_back(z);
     }
     check_list_end(key, n.elements.size(), "element symbols");
