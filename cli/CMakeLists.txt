@@ -7,16 +7,20 @@ target_compile_definitions(ocular PRIVATE OCULAR_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ocular PRIVATE ${CMAKE_DL_LIBS})
 set_target_properties(ocular PROPERTIES INSTALL_RPATH "")
 
-# ocular_cli_module(SUB SOURCES... LIBS ...): the module of subcommand SUB.
+# ocular_cli_module(SUB SOURCES... LIBS ... [COMMAND NAME] [DEFINES ...]): the module of
+# subcommand SUB (or a second module of subcommand NAME that SUB's loads: sibling_module.h).
 function(ocular_cli_module sub)
-  cmake_parse_arguments(M "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(M "" "COMMAND" "SOURCES;LIBS;DEFINES" ${ARGN})
+  if(NOT M_COMMAND)
+    set(M_COMMAND ${sub})
+  endif()
   set(target ocular_cli_${sub})
-  add_library(${target} MODULE module_main.cpp ${M_SOURCES} cli_util.h commands.h)
+  add_library(${target} MODULE module_main.cpp ${M_SOURCES} cli_util.h commands.h sibling_module.h)
   set_target_properties(${target} PROPERTIES OUTPUT_NAME "ocular-${sub}" PREFIX "" SUFFIX ".so"
                         CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE OCULAR_VERSION="${PROJECT_VERSION}"
-                             OCULAR_ADD_COMMAND=add_${sub}_command)
+                             OCULAR_ADD_COMMAND=add_${M_COMMAND}_command ${M_DEFINES})
   if(OCULAR_WITH_RT)
     target_compile_definitions(${target} PRIVATE OCULAR_WITH_RT=1)
   endif()
@@ -34,7 +38,11 @@ endif()
 ocular_cli_module(render SOURCES render_command.cpp progress_bar.cpp progress_bar.h LIBS ${_render_libs})
 ocular_cli_module(info SOURCES info_command.cpp LIBS ocular_chem)
 ocular_cli_module(compare SOURCES compare_command.cpp report_folder.cpp report_folder.h LIBS ocular_report ocular_metrics)
-ocular_cli_module(area SOURCES area_command.cpp LIBS ocular_areas ocular_grids)
+# `ocular area`: vdw, sas and ses exactly, without OpenVDB or rt (50 ms and 30 MiB of
+# start-up less); --surface gaussian runs in ocular-area-grids.so, loaded only then.
+ocular_cli_module(area SOURCES area_command.cpp sibling_module.cpp LIBS ocular_exact_areas ${CMAKE_DL_LIBS})
+ocular_cli_module(area-grids COMMAND area SOURCES area_command.cpp LIBS ocular_areas ocular_grids
+                  DEFINES OCULAR_AREA_GRIDS=1)
 if(OCULAR_WITH_RT)
   ocular_cli_module(validate SOURCES validate_command.cpp progress_bar.cpp report_folder.cpp
                     LIBS ocular_validate ocular_report ocular_metrics)

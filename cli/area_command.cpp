@@ -37,7 +37,11 @@
 #include "common/chem/selection.h"
 #include "common/scene/representation.h"
 #include "common/scene/value_checks.h"
+#if OCULAR_AREA_GRIDS
 #include "cpu_ref/grids/vdb_density.h"
+#else
+#include "cli/sibling_module.h"
+#endif
 #include "validate/areas/surface_measure.h"
 
 namespace ocular::cli {
@@ -154,6 +158,7 @@ void print_per_atom(const Structure& s, const validate::SurfaceMeasure& m) {
   }
 }
 
+#if OCULAR_AREA_GRIDS
 int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
   const double scale = args.radius_scale.value_or(1.0);
   const double spacing = args.spacing_A.value_or(1.0);
@@ -236,6 +241,14 @@ int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
   return 0;
 }
 
+#else
+// The Gaussian surface needs OpenVDB and rt: the same command line runs in the module
+// ocular-area-grids.so beside this one, so that vdw, sas and ses load neither.
+int run_gaussian_area(const AreaArgs&, const std::string&) {
+  return run_sibling_module("ocular-area-grids.so", module_command_line());
+}
+#endif
+
 int run_ses_area(const AreaArgs& args) {
   if (args.spacing_A || args.radius_scale || args.isovalue || args.mesher != "vdb" || !args.export_mesh.empty() ||
       !args.export_vdb.empty())
@@ -248,7 +261,7 @@ int run_ses_area(const AreaArgs& args) {
   const Structure& s = *scene.structures[0].data;
   validate::MeasureOptions mo;
   mo.per_atom = args.per_atom;
-  const validate::SurfaceMeasure m = validate::measure_surface(scene, 0, mo);
+  const validate::SurfaceMeasure m = validate::measure_exact_surface(scene, 0, mo);
   warn_if_nothing_selected(m, args);
   const SesArea& area = m.ses;
   require_finite(m, {area.volume_A3, area.convex_A2, area.saddle_A2, area.concave_A2}, args.path);
@@ -320,7 +333,7 @@ int run_area(const AreaArgs& args) {
   const Structure& s = *scene.structures[0].data;
   validate::MeasureOptions mo;
   mo.per_atom = args.per_atom;
-  const validate::SurfaceMeasure m = validate::measure_surface(scene, 0, mo);
+  const validate::SurfaceMeasure m = validate::measure_exact_surface(scene, 0, mo);
   warn_if_nothing_selected(m, args);
   require_finite(m, {}, args.path);
 

@@ -12,12 +12,21 @@
 
 #include "cli/cli_util.h"
 #include "cli/commands.h"
+#include "cli/sibling_module.h"
 #include "common/base/error.h"
 #include "common/base/interrupt_cleanup.h"
 #include "common/base/resource_limits.h"
 #include "common/base/text.h"
 
+namespace ocular::cli {
+namespace {
+CommandLine g_command_line;
+}
+const CommandLine& module_command_line() { return g_command_line; }
+}  // namespace ocular::cli
+
 extern "C" __attribute__((visibility("default"))) int ocular_module_main(int argc, char** argv) {
+  ocular::cli::g_command_line = {argc, argv};
   ocular::install_interrupt_cleanup("ocular");  // before any thread exists
   CLI::App app{"Ocular: molecular rendering with a ground-truth reference and measured approximations", "ocular"};
   app.require_subcommand(1);

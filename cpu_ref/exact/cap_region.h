@@ -30,6 +30,9 @@ struct CapRegion {
   std::vector<std::vector<std::pair<double, double>>> arcs;  // per cap
 };
 CapRegion exposed_region(const std::vector<SphereCap>& caps);
+// The area alone (the same number as exposed_region(caps).area, without the arcs and the
+// moment): the exact van der Waals / SAS areas.
+double exposed_area(const std::vector<SphereCap>& caps);
 Vec3d cap_frame_e1(const Vec3d& n);
 
 }  // namespace ocular

@@ -17,9 +17,12 @@ struct Interval {
   double sx, sy, ex, ey;
 };
 
+// t = y / (|x| + |y|) in [-1, 1]; the right half is t (+4 below the axis), the left 2 - t.
+// One division and selects, no unpredictable branch (the hot loop of the exact areas).
 inline double pseudo_angle(double x, double y) {
-  if (y >= 0) return x >= 0 ? y / (x + y) : 1 - x / (y - x);
-  return x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y);
+  const double t = y / (std::fabs(x) + std::fabs(y));
+  const double p = x < 0 ? 2 - t : t;
+  return p < 0 ? p + 4 : p;
 }
 
 // True angle in [0, 2 pi] of the point (x, y) whose pseudo-angle is p (p = 4 is 2 pi),

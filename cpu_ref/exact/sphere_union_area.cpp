@@ -50,7 +50,7 @@ double unit_exposed_area(uint32_t i, const std::vector<Vec3d>& centers, const st
     sc.caps.push_back({D / d, a});
   }
   if (sc.caps.empty()) return 4 * kPi;
-  return exposed_region(sc.caps).area;
+  return exposed_area(sc.caps);
 }
 
 }  // namespace

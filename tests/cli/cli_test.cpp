@@ -337,5 +337,37 @@ TEST(CliLauncher, HelpVersionAndAMissingModule) {
   fs::remove_all(dir);
 }
 
+// `ocular area`'s exact surfaces load no grid library: its module needs neither OpenVDB
+// nor rt (nor their module), and --surface gaussian loads ocular-area-grids.so beside it,
+// named with exit 3 when it is missing.
+TEST(CliLauncher, AreaLoadsTheGridModuleOnlyForGaussian) {
+  const fs::path bin = fs::path(ocular_binary()).parent_path();
+  const std::string needed = bin.string() + "/ocular-area.so";
+  const std::string dir = make_temp_dir("cli_area_modules");
+  const std::string readelf = "readelf -d '" + needed + "' > " + dir + "/needed 2>&1";
+  ASSERT_EQ(std::system(readelf.c_str()), 0) << "readelf (binutils) is needed for this test";
+  {
+    std::ifstream in(dir + "/needed");
+    const std::string libs((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(libs.find("NEEDED"), std::string::npos) << libs;
+    for (const char* heavy : {"openvdb", "OpenCL", "EGL", "OpenImageIO", "embree"})
+      EXPECT_EQ(libs.find(heavy), std::string::npos) << heavy << " in " << libs;
+  }
+  fs::copy_file(ocular_binary(), dir + "/ocular");
+  fs::copy_file(needed, dir + "/ocular-area.so");
+  const std::string crn = scenes_dir() + "/structures/1crn.pdb";
+  const std::string sas = dir + "/ocular area " + crn + " --json > " + dir + "/out 2> " + dir + "/err";
+  int status = std::system(sas.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  const std::string gauss = dir + "/ocular area " + crn + " --surface gaussian > /dev/null 2> " + dir + "/err";
+  status = std::system(gauss.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 3) << status;
+  std::ifstream in(dir + "/err");
+  const std::string err((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(err.find("cannot load the module ocular-area-grids.so"), std::string::npos) << err;
+  EXPECT_EQ(count_lines(err), 1u) << err;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ocular::test

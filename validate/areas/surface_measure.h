@@ -83,5 +83,9 @@ struct SurfaceMeasure {
 // `scene`: structures loaded. InputError for a representation that defines no surface
 // (sticks) or bad parameters; DeviceError from rt's mesher unless rt_failure_is_note.
 SurfaceMeasure measure_surface(const Scene& scene, size_t representation, const MeasureOptions& options);
+// The exact half alone (exact_surface_measure.cpp; no OpenVDB, no rt): vdw, sas and ses as
+// measure_surface has them, without the SES level sets; a gaussian surface gets its atoms
+// and radii but no mesh. For `ocular area`, whose module then loads no grid library.
+SurfaceMeasure measure_exact_surface(const Scene& scene, size_t representation, const MeasureOptions& options);
 
 }  // namespace ocular::validate
