@@ -20,6 +20,11 @@ add_executable(ocular_area_bench area_bench.cpp)
 target_link_libraries(ocular_area_bench PRIVATE ocular_exact nlohmann_json::nlohmann_json)
 target_compile_definitions(ocular_area_bench PRIVATE OCULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Ocular's own XTC/TRR readers: frames per second (JSON line); traj_read_bench.py runs it
+# next to MDAnalysis and mdtraj on the same file.
+add_executable(ocular_traj_read_bench traj_read_bench.cpp)
+target_link_libraries(ocular_traj_read_bench PRIVATE ocular_traj nlohmann_json::nlohmann_json)
+
 # The benchmarks below measure the real-time backend (and compare it with the reference).
 if(OCULAR_WITH_RT)
   # The OpenCL AO density volume (gpu/compute/ao_volume_builder.h): JSON lines, see the file's header.

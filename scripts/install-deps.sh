@@ -14,6 +14,8 @@ PKGS=(
   libegl-dev libopengl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
   tachyon freesasa pymol
   pybind11-dev python3-dev python3-numpy
+  python3-mdanalysis python3-mdtraj
+  openmpi-bin libopenmpi-dev
   clang-14 libclang-rt-14-dev llvm-14
 )
 missing=()

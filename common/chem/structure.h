@@ -39,6 +39,7 @@ using Bond = std::array<uint32_t, 2>;  // atom indices, first < second
 struct Structure {
   std::string source;   // path it was read from (for messages)
   std::string model;    // model name that was read ("1" by default)
+  bool has_coordinates = true;  // false for a topology without them (PSF): positions are 0
 
   // Per-atom arrays, all of size atom_count().
   std::vector<Vec3d> position;       // Angstrom

@@ -21,6 +21,8 @@
 #include <gemmi/resinfo.hpp>
 
 #include "common/chem/element_data.h"
+#include "common/chem/gro_reader.h"
+#include "common/chem/psf_reader.h"
 #include "common/base/error.h"
 #include "common/base/input_file.h"
 #include "common/base/resource_limits.h"
@@ -161,7 +163,7 @@ std::string read_file_text(const std::string& path) {
 
 // ---- format detection ----
 
-enum class Format { Pdb, Mmcif, Mmjson, Unknown };
+enum class Format { Pdb, Mmcif, Mmjson, Gro, Psf, Unknown };
 
 bool starts_with_ci(const char* p, const char* end, const char* word) {
   for (; *word; ++word, ++p)
@@ -225,6 +227,9 @@ Format detect_format(const std::string& text, bool default_pdb) {
   }
   if (starts_with_ci(p, end, "DATA_")) return Format::Mmcif;
   if (p < end && *p == '{') return Format::Mmjson;
+  // GRO and PSF (gro_reader.h, psf_reader.h): their shapes are no PDB file's.
+  if (looks_like_psf(text)) return Format::Psf;
+  if (looks_like_gro(text)) return Format::Gro;
   if (default_pdb) return Format::Pdb;
   static const char* const kRecords[] = {
       "HEADER", "OBSLTE", "TITLE", "SPLIT", "CAVEAT", "COMPND", "SOURCE", "KEYWDS",
@@ -553,6 +558,13 @@ Structure parse_text(std::string text, const std::string& name, const LoadOption
   if (format == Format::Unknown)
     fail(name, "unknown format: neither PDB (no PDB records such as ATOM or HEADER) nor mmCIF "
                "(no data_ block)");
+  if (format == Format::Gro) return read_gro(text, name, opt.model);
+  if (format == Format::Psf) {
+    if (opt.model != 1)
+      fail(name, "model " + std::to_string(opt.model) +
+                     " requested, but a PSF file has 1 model (and no coordinates)");
+    return read_psf(text, name);
+  }
 
   // gemmi's document and structure, and ours: peak growth measured 8.3x the text for the
   // 6ZU5 ribosome mmCIF (21 MB -> 175 MB) and 4.3x for 1AON's PDB (5 MB -> 21 MB).

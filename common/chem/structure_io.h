@@ -1,4 +1,6 @@
-// Reading molecular structures (PDB, mmCIF, and gzip of either) into a Structure.
+// Reading molecular structures (PDB, mmCIF, GRO, PSF, and gzip of any) into a Structure.
+// GRO and PSF have readers of their own (gro_reader.h, psf_reader.h; a PSF has no
+// coordinates: all positions are 0).
 //
 // One model is read. Of the alternate locations of an atom site, the conformer with
 // the highest occupancy is kept (ties: the first in the file). Flags (water, hetero,
@@ -23,13 +25,15 @@ struct LoadOptions {
   int model = 1;  // 1-based model index (position in the file, not the MODEL number)
 };
 
-// Reads `path`. The format comes from the content (mmCIF starts with "data_", PDB has
-// PDB records); gzip is recognised by its magic bytes (".gz" names are not required).
+// Reads `path`. The format comes from the content (mmCIF starts with "data_", PSF with
+// "PSF", GRO has a title, an atom count and fixed-column atom lines, PDB has PDB
+// records); for GRO, the model is the frame. gzip is recognised by its magic bytes
+// (".gz" names are not required).
 Structure load_structure(const std::string& path, const LoadOptions& options = {});
 
 // Parses text held in memory (e.g. an embedded PDB file): mmCIF if it starts with
-// "data_" (after blanks and comments), else PDB. `name_for_messages` stands in for the
-// path in Structure::source and in error messages.
+// "data_" (after blanks and comments), PSF or GRO if it looks like one, else PDB.
+// `name_for_messages` stands in for the path in Structure::source and in error messages.
 Structure load_structure_from_memory(const std::string& text, const std::string& name_for_messages,
                                      const LoadOptions& options = {});
 

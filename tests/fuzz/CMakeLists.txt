@@ -1,13 +1,13 @@
 # libFuzzer targets (README.md here): one executable per fuzz_<thing>.cpp, each with a
 # short CTest run (label "fuzz") over its seeds and regression inputs.
-set(OCULAR_FUZZ_TARGETS fuzz_pdb fuzz_mmcif fuzz_scene_json fuzz_selection fuzz_radii_table fuzz_exr)
+set(OCULAR_FUZZ_TARGETS fuzz_pdb fuzz_mmcif fuzz_scene_json fuzz_selection fuzz_radii_table fuzz_exr fuzz_trajectory)
 
 add_library(ocular_fuzz_support STATIC fuzz_support.cpp)
 target_link_libraries(ocular_fuzz_support PUBLIC ocular_chem)
 
 foreach(t ${OCULAR_FUZZ_TARGETS})
   add_executable(${t} ${t}.cpp)
-  target_link_libraries(${t} PRIVATE ocular_render ocular_fuzz_support)
+  target_link_libraries(${t} PRIVATE ocular_render ocular_traj ocular_fuzz_support)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
 
   # <target>.options ([libfuzzer] "key = value" lines, as OSS-Fuzz writes them: max_len,

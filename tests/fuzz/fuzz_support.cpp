@@ -1,8 +1,11 @@
 #include "tests/fuzz/fuzz_support.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 
 #include "common/chem/structure_io.h"
 
@@ -54,6 +57,30 @@ const ocular::Structure& small_structure() {
     }
   }();
   return s;
+}
+
+InputFile::InputFile(const std::string& prefix, const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / (prefix + "-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  dir_ = dir.string();
+  path_ = (dir / name).string();
+}
+
+InputFile::~InputFile() {
+  std::error_code ec;
+  std::filesystem::remove_all(dir_, ec);
+}
+
+const std::string& InputFile::write(const uint8_t* data, size_t size) {
+  FILE* f = std::fopen(path_.c_str(), "wb");
+  if (!f) {
+    std::perror("fuzz: cannot write the input file");
+    std::abort();
+  }
+  if (size && std::fwrite(data, 1, size, f) != size) std::abort();
+  std::fclose(f);
+  return path_;
 }
 
 }  // namespace ocular_fuzz
