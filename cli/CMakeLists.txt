@@ -35,17 +35,36 @@ set(_render_libs ocular_ref)
 if(OCULAR_WITH_RT)
   list(APPEND _render_libs ocular_rt)
 endif()
-ocular_cli_module(render SOURCES render_command.cpp progress_bar.cpp progress_bar.h LIBS ${_render_libs})
+set(_frames_sources trajectory_frames.cpp frame_distributor.cpp sibling_module.cpp)
+ocular_cli_module(render SOURCES render_command.cpp progress_bar.cpp progress_bar.h ${_frames_sources}
+                  LIBS ${_render_libs} ocular_traj ${CMAKE_DL_LIBS})
 ocular_cli_module(info SOURCES info_command.cpp LIBS ocular_chem)
 ocular_cli_module(compare SOURCES compare_command.cpp report_folder.cpp report_folder.h LIBS ocular_report ocular_metrics)
 # `ocular area`: vdw, sas and ses exactly, without OpenVDB or rt (50 ms and 30 MiB of
 # start-up less); --surface gaussian runs in ocular-area-grids.so, loaded only then.
-ocular_cli_module(area SOURCES area_command.cpp sibling_module.cpp LIBS ocular_exact_areas ${CMAKE_DL_LIBS})
-ocular_cli_module(area-grids COMMAND area SOURCES area_command.cpp LIBS ocular_areas ocular_grids
+ocular_cli_module(area SOURCES area_command.cpp ${_frames_sources} LIBS ocular_exact_areas ocular_traj ${CMAKE_DL_LIBS})
+ocular_cli_module(area-grids COMMAND area SOURCES area_command.cpp ${_frames_sources}
+                  LIBS ocular_areas ocular_grids ocular_traj ${CMAKE_DL_LIBS}
                   DEFINES OCULAR_AREA_GRIDS=1)
 if(OCULAR_WITH_RT)
   ocular_cli_module(validate SOURCES validate_command.cpp progress_bar.cpp report_folder.cpp
                     LIBS ocular_validate ocular_report ocular_metrics)
+endif()
+
+# Frames over MPI ranks (cli/frame_distributor.h): ocular-mpi.so, the only code that links
+# Open MPI, loaded by render and area only under mpirun with more than one rank.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  add_library(ocular_mpi MODULE mpi/mpi_frames.cpp mpi/mpi_frames.h)
+  set_target_properties(ocular_mpi PROPERTIES OUTPUT_NAME "ocular-mpi" PREFIX "" SUFFIX ".so"
+                        CXX_VISIBILITY_PRESET default)
+  target_include_directories(ocular_mpi PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(ocular_mpi PRIVATE MPI::MPI_CXX Threads::Threads ${CMAKE_DL_LIBS})
+  target_link_options(ocular_mpi PRIVATE -Wl,--no-undefined)
+  add_dependencies(ocular ocular_mpi)
+  install(TARGETS ocular_mpi LIBRARY DESTINATION lib/ocular)
+else()
+  message(STATUS "Ocular: MPI (Open MPI, libopenmpi-dev) not found: no distributed frames (ocular-mpi.so)")
 endif()
 
 # `cmake --install build` puts `ocular` on PATH (CMAKE_INSTALL_PREFIX/bin, /usr/local/bin by

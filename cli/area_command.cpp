@@ -18,8 +18,11 @@
 // both; no exact area exists for it. `--export-mesh` writes the first mesh as PLY or OBJ.
 // `--surface ses`: the analytic Solvent Excluded Surface (cpu_ref/exact/ses_area.h): exact area
 // (total and per atom) and enclosed volume from the Contour-Buildup patches.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <stdexcept>
 #include <memory>
@@ -29,6 +32,8 @@
 
 #include "cli/cli_util.h"
 #include "cli/commands.h"
+#include "cli/frame_distributor.h"
+#include "cli/trajectory_frames.h"
 #include "common/base/text.h"
 #include "common/base/atomic_file.h"
 #include "common/base/error.h"
@@ -67,6 +72,12 @@ struct AreaArgs {
   std::string export_mesh;
   std::string export_vdb;
   bool radii_given = false;
+  std::string trajectory;          // with it: one measure a frame (trajectory_frames.h)
+  std::string frames = ":";
+  std::string csv;
+  std::string fit_selection = "protein and name CA";
+  bool unwrap = false;
+  size_t smooth = 1;
 };
 
 // Every number printed is finite, or nothing is printed and the run fails.
@@ -158,6 +169,141 @@ void print_per_atom(const Structure& s, const validate::SurfaceMeasure& m) {
   }
 }
 
+// The scalar leaves of a JSON object as "a.b" -> value (arrays by index), in key order.
+void flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std::pair<std::string, nlohmann::json>>* out) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) flatten(*it, prefix.empty() ? it.key() : prefix + "." + it.key(), out);
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) flatten(j[i], prefix + "." + std::to_string(i), out);
+  } else {
+    out->push_back({prefix, j});
+  }
+}
+
+std::string csv_cell(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) {
+    std::string t = v.get<std::string>(), q = "\"";
+    for (char c : t) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  }
+  return v.dump();
+}
+
+// `ocular area TOPOLOGY TRAJECTORY`: `measure` gives a frame's single-structure JSON
+// object; each gets "frame", "time_ps" and "rmsd_A". Text: one line a frame as it is done;
+// --json: {"format_version", "topology", "trajectory", "frames_range", "fit_selection",
+// "frames": [...]} at the end; --csv FILE: the frames' scalar keys as a table (written
+// atomically, checked writable before any frame is read).
+int run_area_series(const AreaArgs& args, Scene scene, const std::function<nlohmann::json(const Scene&)>& measure) {
+  std::unique_ptr<AtomicFile> csv;
+  if (!args.csv.empty()) csv = std::make_unique<AtomicFile>(args.csv);
+  try {
+    check_selection_syntax(args.fit_selection);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--fit-selection: ") + e.what());
+  }
+  TrajectoryFrames tf(args.trajectory, args.frames, *scene.structures[0].data, args.fit_selection,
+                      {args.unwrap, args.smooth});
+  FrameDistributor dist;  // under mpirun: the frames spread over the ranks
+  const bool print_lines = !args.json && dist.rank() == 0;
+  if (print_lines)
+    std::printf("topology: %s; trajectory: %s (%s, %zu frames, %zu atoms); frames %s: %zu%s\n", args.path.c_str(),
+                args.trajectory.c_str(), tf.reader().format(), tf.reader().frame_count(), tf.reader().atom_count(),
+                args.frames.c_str(), tf.frames().size(),
+                dist.distributed() ? (" over " + std::to_string(dist.size()) + " MPI ranks").c_str() : "");
+  auto print_line = [&](const nlohmann::json& j) {
+    std::printf("frame %zu", j["frame"].get<size_t>());
+    if (j["time_ps"].is_number()) std::printf("  time %.3f ps", j["time_ps"].get<double>());
+    std::printf("  area %.6f A^2", j["total_area_A2"].get<double>());
+    if (j["volume_A3"].is_number()) std::printf("  volume %.6f A^3", j["volume_A3"].get<double>());
+    if (j["rmsd_A"].is_number()) std::printf("  rmsd %.4f A", j["rmsd_A"].get<double>());
+    std::printf("\n");
+    std::fflush(stdout);
+  };
+  nlohmann::json frames = nlohmann::json::array();
+  bool failed = false;
+  dist.begin(tf.frames().size());
+  while (const std::optional<size_t> i = dist.next()) {
+    const size_t k = tf.frames()[*i];
+    try {
+      tf.load(k);
+      scene.structures[0].data = tf.structure();
+      nlohmann::json j = measure(scene);
+      j["frame"] = k;
+      j["time_ps"] = tf.frame().time_ps ? nlohmann::json(*tf.frame().time_ps) : nlohmann::json(nullptr);
+      j["rmsd_A"] = tf.rmsd_A() ? nlohmann::json(*tf.rmsd_A()) : nlohmann::json(nullptr);
+      j["trajectory"] = args.trajectory;
+      if (print_lines && !dist.distributed()) print_line(j);
+      frames.push_back(std::move(j));
+    } catch (const std::exception& e) {
+      if (!dist.distributed()) throw;
+      // One rank's bad frame: said here, the other frames go on, the run fails at the end.
+      std::fprintf(stderr, "ocular: error: MPI rank %d: frame %zu: %s\n", dist.rank(), k, e.what());
+      failed = true;
+    }
+  }
+  if (dist.distributed()) {
+    // Every rank's frames to rank 0, in frame order; rank 0 alone writes the outputs.
+    const std::vector<std::string> parts = dist.gather(frames.dump());
+    if (dist.any(failed)) return 1;
+    if (dist.rank() != 0) return 0;
+    std::vector<nlohmann::json> all;
+    for (const std::string& p : parts)
+      for (nlohmann::json& j : nlohmann::json::parse(p)) all.push_back(std::move(j));
+    std::sort(all.begin(), all.end(),
+              [](const nlohmann::json& a, const nlohmann::json& b) { return a["frame"] < b["frame"]; });
+    frames = nlohmann::json::array();
+    for (nlohmann::json& j : all) {
+      if (print_lines) print_line(j);
+      frames.push_back(std::move(j));
+    }
+  }
+  if (csv) {
+    std::vector<std::pair<std::string, nlohmann::json>> head;
+    flatten(frames[0], "", &head);
+    std::string text;
+    for (size_t c = 0; c < head.size(); ++c) text += (c ? "," : "") + head[c].first;
+    text += "\n";
+    for (const nlohmann::json& f : frames) {
+      std::vector<std::pair<std::string, nlohmann::json>> row;
+      flatten(f, "", &row);
+      for (size_t c = 0; c < head.size(); ++c) {
+        const nlohmann::json* v = nullptr;
+        for (const auto& [key, value] : row)
+          if (key == head[c].first) v = &value;
+        text += (c ? "," : "") + (v ? csv_cell(*v) : std::string());
+      }
+      text += "\n";
+    }
+    std::ofstream out(csv->temp_path(), std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) fail_output(args.csv, "writing", errno);
+    csv->commit();
+  }
+  if (args.json) {
+    const nlohmann::json doc = {{"format_version", kAreaJsonVersion}, {"topology", args.path},
+                                {"trajectory", args.trajectory},     {"trajectory_format", tf.reader().format()},
+                                {"frames_range", args.frames},        {"fit_selection", args.fit_selection},
+                                {"frames", frames}};
+    std::printf("%s\n", doc.dump().c_str());
+  }
+  return 0;
+}
+
+// The series of an exact surface from its `measure(scene, warn)` and `to_json(measure,
+// structure)`: warnings for the first frame only, and on rank 0 alone under MPI.
+template <typename Measure, typename ToJson>
+int run_exact_series(const AreaArgs& args, const Scene& scene, const Measure& measure, const ToJson& to_json) {
+  bool first = mpi_rank_from_environment() == 0;
+  return run_area_series(args, scene, [&](const Scene& sc) {
+    const validate::SurfaceMeasure m = measure(sc, first);
+    first = false;
+    return to_json(m, *sc.structures[0].data);
+  });
+}
+
 #if OCULAR_AREA_GRIDS
 int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
   const double scale = args.radius_scale.value_or(1.0);
@@ -173,6 +319,46 @@ int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
   mo.mesh_vdb = args.mesher == "vdb" || args.mesher == "both";
   mo.mesh_rt = args.mesher == "rt" || args.mesher == "both";
   mo.rt_failure_is_note = args.mesher == "both";
+  auto gaussian_json = [&](const validate::SurfaceMeasure& m) {
+    const GaussianSurfacePrim& surf = m.gaussian;
+    const double total = m.meshes.empty() ? 0.0 : m.meshes[0].area_A2;
+    nlohmann::json meshes = nlohmann::json::array();
+    for (const validate::MeshMeasure& r : m.meshes)
+      meshes.push_back({{"mesher", r.mesher},
+                        {"area_A2", r.area_A2},
+                        {"triangles", r.mesh.triangle_count()},
+                        {"vertices", r.mesh.vertex_count()},
+                        {"density_s", r.density_s},
+                        {"mesh_s", r.mesh_s},
+                        {"vdb_bytes", r.vdb_bytes},
+                        {"dense_bytes", r.dense_bytes}});
+    double time_s = 0;
+    for (const validate::MeshMeasure& r : m.meshes) time_s += r.density_s + r.mesh_s;
+    return nlohmann::json{{"format_version", kAreaJsonVersion},
+                          {"structure", args.path},  {"model", args.model},
+                          {"surface", "gaussian"},   {"probe_A", nullptr},
+                          {"volume_A3", nullptr},    {"time_s", time_s},
+                          {"radii", radii_set},      {"selection", args.selection},
+                          {"method", "mesh"},        {"atoms", m.atoms.size()},
+                          {"fallback_radii", m.fallback_radii}, {"radius_scale", scale},
+                          {"isovalue", surf.isovalue}, {"spacing_A", surf.grid_spacing_A},
+                          {"cutoff_sigmas", surf.cutoff_sigmas},
+                          {"truncation_error", gaussian_truncation_error(surf.cutoff_sigmas)},
+                          {"total_area_A2", total},  {"meshes", meshes},
+                          {"notes", m.notes}};
+  };
+  if (!args.trajectory.empty()) {
+    if (!args.export_mesh.empty() || !args.export_vdb.empty())
+      throw InputError("--export-mesh and --export-vdb apply to one structure, not to a trajectory");
+    bool first = mpi_rank_from_environment() == 0;  // warnings once, not once a rank
+    return run_area_series(args, scene, [&](const Scene& sc) {
+      const validate::SurfaceMeasure m = validate::measure_surface(sc, 0, mo);
+      if (first) warn_if_nothing_selected(m, args);
+      first = false;
+      for (const auto& mesh : m.meshes) require_finite(m, {mesh.area_A2}, args.path);
+      return gaussian_json(m);
+    });
+  }
   validate::SurfaceMeasure m = validate::measure_surface(scene, 0, mo);
   warn_if_nothing_selected(m, args);
   const GaussianSurfacePrim& surf = m.gaussian;
@@ -195,31 +381,7 @@ int run_gaussian_area(const AreaArgs& args, const std::string& radii_set) {
   const double total = m.meshes.empty() ? 0.0 : m.meshes[0].area_A2;
   for (const auto& mesh : m.meshes) require_finite(m, {mesh.area_A2}, args.path);
   if (args.json) {
-    nlohmann::json meshes = nlohmann::json::array();
-    for (const validate::MeshMeasure& r : m.meshes)
-      meshes.push_back({{"mesher", r.mesher},
-                        {"area_A2", r.area_A2},
-                        {"triangles", r.mesh.triangle_count()},
-                        {"vertices", r.mesh.vertex_count()},
-                        {"density_s", r.density_s},
-                        {"mesh_s", r.mesh_s},
-                        {"vdb_bytes", r.vdb_bytes},
-                        {"dense_bytes", r.dense_bytes}});
-    double time_s = 0;
-    for (const validate::MeshMeasure& r : m.meshes) time_s += r.density_s + r.mesh_s;
-    nlohmann::json j = {{"format_version", kAreaJsonVersion},
-                        {"structure", args.path},  {"model", args.model},
-                        {"surface", "gaussian"},   {"probe_A", nullptr},
-                        {"volume_A3", nullptr},    {"time_s", time_s},
-                        {"radii", radii_set},      {"selection", args.selection},
-                        {"method", "mesh"},        {"atoms", m.atoms.size()},
-                        {"fallback_radii", m.fallback_radii}, {"radius_scale", scale},
-                        {"isovalue", surf.isovalue}, {"spacing_A", surf.grid_spacing_A},
-                        {"cutoff_sigmas", surf.cutoff_sigmas},
-                        {"truncation_error", gaussian_truncation_error(surf.cutoff_sigmas)},
-                        {"total_area_A2", total},  {"meshes", meshes},
-                        {"notes", m.notes}};
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", gaussian_json(m).dump().c_str());
     return 0;
   }
   std::printf("structure: %s (model %d)\n", args.path.c_str(), args.model);
@@ -258,30 +420,40 @@ int run_ses_area(const AreaArgs& args) {
   check_probe_radius_A(probe_A, "--probe");
   const auto limit = limit_threads(args.threads);
   const Scene scene = area_scene(args, ReprType::Ses, args.radii, probe_A);
-  const Structure& s = *scene.structures[0].data;
   validate::MeasureOptions mo;
   mo.per_atom = args.per_atom;
-  const validate::SurfaceMeasure m = validate::measure_exact_surface(scene, 0, mo);
-  warn_if_nothing_selected(m, args);
-  const SesArea& area = m.ses;
-  require_finite(m, {area.volume_A3, area.convex_A2, area.saddle_A2, area.concave_A2}, args.path);
-  if (m.fallback_radii > 0)
-    std::fprintf(stderr, "ocular: warning: %zu of %zu selected atoms have fallback radii\n", m.fallback_radii,
-                 m.atoms.size());
-  if (args.json) {
+  auto measure = [&](const Scene& sc, bool warn) {
+    validate::SurfaceMeasure m = validate::measure_exact_surface(sc, 0, mo);
+    if (warn) warn_if_nothing_selected(m, args);
+    const SesArea& a = m.ses;
+    require_finite(m, {a.volume_A3, a.convex_A2, a.saddle_A2, a.concave_A2}, args.path);
+    if (warn && m.fallback_radii > 0)
+      std::fprintf(stderr, "ocular: warning: %zu of %zu selected atoms have fallback radii\n", m.fallback_radii,
+                   m.atoms.size());
+    return m;
+  };
+  auto to_json = [&](const validate::SurfaceMeasure& m, const Structure& st) {
+    const SesArea& a = m.ses;
     nlohmann::json j = {{"format_version", kAreaJsonVersion},
                         {"structure", args.path}, {"model", args.model},     {"surface", "ses"},
                         {"probe_A", probe_A},     {"radii", args.radii},     {"selection", args.selection},
                         {"method", "exact"},      {"atoms", m.atoms.size()}, {"fallback_radii", m.fallback_radii},
-                        {"total_area_A2", m.exact_A2}, {"volume_A3", area.volume_A3}, {"time_s", m.exact_s},
-                        {"patches", {{"convex_A2", area.convex_A2}, {"saddle_A2", area.saddle_A2},
-                                     {"concave_A2", area.concave_A2}, {"saddles", area.saddle_patches},
-                                     {"concave", area.concave_patches}, {"spindle_saddles", area.spindle_saddles},
-                                     {"overlapping_probes", area.overlapping_probes},
-                                     {"cocircular_probes", area.cocircular_probes},
-                                     {"buried_atoms", area.buried_atoms}}}};
-    if (args.per_atom) j["per_atom"] = per_atom_json(s, m);
-    std::printf("%s\n", j.dump().c_str());
+                        {"total_area_A2", m.exact_A2}, {"volume_A3", a.volume_A3}, {"time_s", m.exact_s},
+                        {"patches", {{"convex_A2", a.convex_A2}, {"saddle_A2", a.saddle_A2},
+                                     {"concave_A2", a.concave_A2}, {"saddles", a.saddle_patches},
+                                     {"concave", a.concave_patches}, {"spindle_saddles", a.spindle_saddles},
+                                     {"overlapping_probes", a.overlapping_probes},
+                                     {"cocircular_probes", a.cocircular_probes},
+                                     {"buried_atoms", a.buried_atoms}}}};
+    if (args.per_atom) j["per_atom"] = per_atom_json(st, m);
+    return j;
+  };
+  if (!args.trajectory.empty()) return run_exact_series(args, scene, measure, to_json);
+  const Structure& s = *scene.structures[0].data;
+  const validate::SurfaceMeasure m = measure(scene, true);
+  const SesArea& area = m.ses;
+  if (args.json) {
+    std::printf("%s\n", to_json(m, s).dump().c_str());
     return 0;
   }
   std::printf("structure: %s (model %d)\n", args.path.c_str(), args.model);
@@ -303,6 +475,14 @@ int run_ses_area(const AreaArgs& args) {
 }
 
 int run_area(const AreaArgs& args) {
+  if (args.trajectory.empty() && (args.frames != ":" || !args.csv.empty() ||
+                                  args.fit_selection != "protein and name CA" || args.unwrap || args.smooth != 1))
+    throw UsageError("area", std::string(args.frames != ":" ? "--frames"
+                                         : !args.csv.empty() ? "--csv"
+                                         : args.unwrap       ? "--unwrap"
+                                         : args.smooth != 1  ? "--smooth"
+                                                             : "--fit-selection") +
+                                 " needs a TRAJECTORY after the structure");
   // Surfaces and their options.
   const bool gaussian_opts = args.spacing_A || args.radius_scale || args.isovalue;
   const bool gaussian = args.surface == "gaussian";
@@ -330,22 +510,22 @@ int run_area(const AreaArgs& args) {
   if (gaussian) return run_gaussian_area(args, args.radii_given ? args.radii : "bondi");
 
   const Scene scene = area_scene(args, sas ? ReprType::Sas : ReprType::Spacefill, args.radii, probe_A);
-  const Structure& s = *scene.structures[0].data;
   validate::MeasureOptions mo;
   mo.per_atom = args.per_atom;
-  const validate::SurfaceMeasure m = validate::measure_exact_surface(scene, 0, mo);
-  warn_if_nothing_selected(m, args);
-  require_finite(m, {}, args.path);
-
   const char* fallback_what = args.radii == "bondi" ? "have no published van der Waals radius (2.0 A used)"
                               : args.radii == "protor"
                                   ? "are not in the ProtOr table (element van der Waals radius used)"
                                   : "are not in the radius table (element van der Waals radius used)";
-  if (m.fallback_radii > 0)
-    std::fprintf(stderr, "ocular: warning: %zu of %zu selected atoms %s\n", m.fallback_radii, m.atoms.size(),
-                 fallback_what);
-
-  if (args.json) {
+  auto measure = [&](const Scene& sc, bool warn) {
+    validate::SurfaceMeasure m = validate::measure_exact_surface(sc, 0, mo);
+    if (warn) warn_if_nothing_selected(m, args);
+    require_finite(m, {}, args.path);
+    if (warn && m.fallback_radii > 0)
+      std::fprintf(stderr, "ocular: warning: %zu of %zu selected atoms %s\n", m.fallback_radii, m.atoms.size(),
+                   fallback_what);
+    return m;
+  };
+  auto to_json = [&](const validate::SurfaceMeasure& m, const Structure& st) {
     nlohmann::json j = {{"format_version", kAreaJsonVersion},
                         {"structure", args.path},
                         {"model", args.model},
@@ -359,8 +539,14 @@ int run_area(const AreaArgs& args) {
                         {"fallback_radii", m.fallback_radii},
                         {"total_area_A2", m.exact_A2},
                         {"time_s", m.exact_s}};
-    if (args.per_atom) j["per_atom"] = per_atom_json(s, m);
-    std::printf("%s\n", j.dump().c_str());
+    if (args.per_atom) j["per_atom"] = per_atom_json(st, m);
+    return j;
+  };
+  if (!args.trajectory.empty()) return run_exact_series(args, scene, measure, to_json);
+  const Structure& s = *scene.structures[0].data;
+  const validate::SurfaceMeasure m = measure(scene, true);
+  if (args.json) {
+    std::printf("%s\n", to_json(m, s).dump().c_str());
     return 0;
   }
 
@@ -386,7 +572,20 @@ Runner add_area_command(CLI::App& app) {
   auto args = std::make_shared<AreaArgs>();
   CLI::App* cmd = app.add_subcommand(
       "area", "Surface area of a structure: exact VdW, SAS and SES, or the Gaussian surface's mesh");
-  cmd->add_option("structure", args->path, "Structure file (.pdb/.cif/.ent, optionally .gz)")->required();
+  cmd->add_option("structure", args->path,
+                  "Structure file (.pdb/.cif/.ent/.gro, optionally .gz), or a topology (also .psf) with TRAJECTORY")
+      ->required();
+  cmd->add_option("trajectory", args->trajectory,
+                  "Trajectory (XTC, TRR, DCD or multi-model PDB): one measure a frame of --frames");
+  cmd->add_option("--frames", args->frames, "Frames A:B[:STEP] of the trajectory (0-based, B exclusive) [default: all]");
+  cmd->add_option("--csv", args->csv, "With a trajectory: also write the per-frame values as a CSV table");
+  cmd->add_flag("--unwrap", args->unwrap,
+                "With a trajectory: make molecules split across the periodic box whole in each frame");
+  cmd->add_option("--smooth", args->smooth,
+                  "With a trajectory: average each frame over a window of W frames (odd), superposed on the fit atoms");
+  cmd->add_option("--fit-selection", args->fit_selection,
+                  "With a trajectory: atoms of the per-frame RMSD after superposition onto frame 0")
+      ->capture_default_str();
   cmd->add_option("--surface", args->surface, "vdw | sas | ses | gaussian")->capture_default_str();
   cmd->add_option("--probe", args->probe_A, "Probe radius for --surface sas, A [default: 1.4]");
   cmd->add_option("--radii", args->radii,

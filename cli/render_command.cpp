@@ -6,10 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <map>
 #include <optional>
 #include <string>
 
 #include "cli/cli_util.h"
+#include "cli/frame_distributor.h"
+#include "cli/trajectory_frames.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
 #include "common/base/hash.h"
@@ -53,7 +56,45 @@ struct RenderArgs {
   std::string ao_distance;
   bool stats = false;
   bool quiet = false;
+  std::string trajectory;       // with it: one image a frame of --frames (trajectory_frames.h)
+  std::string frames = ":";
+  std::string fit;              // superpose each frame onto frame 0 on these atoms (empty: no fit)
+  bool unwrap = false;
+  size_t smooth = 1;
 };
+
+// "out_%05d.exr" with frame 7 -> "out_00007.exr": exactly one %d conversion (flags 0 and a
+// width allowed), "%%" for a literal percent; InputError naming -o otherwise.
+std::string frame_path(const std::string& pattern, size_t frame) {
+  std::string out;
+  int conversions = 0;
+  for (size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '%') {
+      out += pattern[i];
+      continue;
+    }
+    if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+      out += '%';
+      ++i;
+      continue;
+    }
+    size_t j = i + 1;
+    bool zero = false;
+    if (j < pattern.size() && pattern[j] == '0') { zero = true; ++j; }
+    int width = 0;
+    while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9' && width < 100) width = width * 10 + (pattern[j++] - '0');
+    if (j >= pattern.size() || pattern[j] != 'd' || width > 20)
+      throw InputError("-o '" + pattern + "': only %d (e.g. %05d: the frame index, zero-padded) and %% may follow %");
+    std::string digits = std::to_string(frame);
+    if (int(digits.size()) < width) digits.insert(0, size_t(width) - digits.size(), zero ? '0' : ' ');
+    out += digits;
+    ++conversions;
+    i = j;
+  }
+  if (conversions != 1)
+    throw InputError("-o '" + pattern + "': a frame sequence needs exactly one %d in the name (e.g. out_%05d.exr)");
+  return out;
+}
 
 std::string replace_extension(const std::string& path, const std::string& ext) {
   size_t slash = path.find_last_of('/');
@@ -245,46 +286,35 @@ bool any_coverage(const Frame& f) {
   return false;
 }
 
-int run_render(const RenderArgs& args) {
-  const bool rt = args.backend == "rt";
-  if (args.backend != "ref" && !rt)
-    throw InputError("--backend '" + args.backend + "': expected ref (Embree reference) or rt (OpenCL/OpenGL "
-                                                    "real time)");
-  if (args.threads < 0) throw InputError("--threads must be >= 0");
-  const auto limit = limit_threads(args.threads);
+// The backend, made once for all the frames of a run (rt's EGL and OpenCL contexts are
+// not made again for each frame).
+struct Backends {
+#if OCULAR_WITH_RT
+  std::unique_ptr<rt::Backend> rt;
+#endif
+  std::unique_ptr<ref::Backend> ref;
+};
 
-  const bool png_only = ends_with(args.output, ".png");
-  if (!png_only && !ends_with(args.output, ".exr"))
-    throw InputError("-o '" + args.output + "': the output must end in .exr (EXR + PNG preview) or .png");
-  const std::string png = png_only ? args.output : replace_extension(args.output, ".png");
-  Scene scene = make_scene(args);
-  const std::string source = args.input.empty() ? "embedded:1crn.pdb" : args.input;
-  check_frame_memory(scene.image.width, scene.image.height, source);
-  // Created now, so that an output that cannot be written fails before the render.
-  ImageOutputOptions encoding;
-  encoding.png_bits = scene.image.png_bits;
-  encoding.dpi = scene.image.dpi;
-  FrameOutput output(png_only ? "" : args.output, png, encoding);
-  if (!rt && !args.ao.empty() && scene.ao.method != AoMethod::Ray && scene.ao.method != AoMethod::None)
-    throw UsageError("render", "--ao " + args.ao + " is a real-time approximation: use it with --backend rt (ref renders "
-                                         "ray AO)");
-  if (rt && !args.ao.empty() && scene.ao.method == AoMethod::Ray)
-    throw UsageError("render", "--ao ray is the reference's: use --backend ref, or --ao object|screen|darkening|none "
-                               "with rt");
-  load_scene_structures(scene);
+// One image of `scene` (structures loaded) into `output`; the camera is `fixed` when given,
+// else framed on the geometry. Returns the camera used.
+Camera render_one(const RenderArgs& args, const std::string& source, Scene& scene, const std::optional<Camera>& fixed,
+                  FrameOutput& output, const std::string& what, Backends& backends,
+                  const std::map<std::string, std::string>& metadata = {}) {
+  const bool rt = args.backend == "rt";
   GeometryStats gstats;
   SceneGeometry geometry = build_geometry(scene, &gstats);
   if (!args.quiet)
     for (const std::string& w : gstats.warnings) std::fprintf(stderr, "ocular: warning: %s\n", w.c_str());
   if (geometry.empty()) throw InputError(source + ": nothing to render: no representation selects any atom");
-  Camera camera = make_camera(scene, geometry);
+  Camera camera = fixed ? *fixed : make_camera(scene, geometry);
 
   Frame frame;
   std::string summary;
   char buf[256];
   if (rt) {
 #if OCULAR_WITH_RT
-    rt::Backend backend;
+    if (!backends.rt) backends.rt = std::make_unique<rt::Backend>();
+    rt::Backend& backend = *backends.rt;
     rt::Stats st;
     const AoMethod method = rt::realtime_ao_method(scene.ao.method);
     Scene settings = scene;
@@ -303,7 +333,8 @@ int run_render(const RenderArgs& args) {
     throw DeviceError("--backend rt: this ocular was built without the real-time backend (OCULAR_WITH_RT=OFF)");
 #endif
   } else {
-    ref::Backend backend;
+    if (!backends.ref) backends.ref = std::make_unique<ref::Backend>();
+    ref::Backend& backend = *backends.ref;
     ProgressBar bar(!args.quiet && ProgressBar::stderr_is_terminal());
     ref::RenderOptions opt;
     opt.interrupter = &bar;
@@ -320,6 +351,7 @@ int run_render(const RenderArgs& args) {
   }
   // Metadata for tools that read the EXR: the scene that made it, the camera, the units.
   frame.metadata["ocular:scene"] = source;
+  for (const auto& [key, value] : metadata) frame.metadata[key] = value;
   add_provenance(scene, camera, &frame);
   output.write(frame);
   if (!args.quiet) {
@@ -330,11 +362,109 @@ int run_render(const RenderArgs& args) {
     auto note = frame.metadata.find("ocular:ao_stderr");
     if (note != frame.metadata.end() && !frame.ao_stderr.empty())
       std::fprintf(stderr, "ocular: note: AO_stderr is %s\n", note->second.c_str());
-    std::string what = png_only ? png : args.output + ", " + png;
     std::fprintf(stderr, "ocular: wrote %s (%dx%d, %s)\n", what.c_str(), frame.width, frame.height, summary.c_str());
   }
+  return camera;
+}
+
+int run_render(const RenderArgs& args) {
+  const bool rt = args.backend == "rt";
+  if (args.backend != "ref" && !rt)
+    throw InputError("--backend '" + args.backend + "': expected ref (Embree reference) or rt (OpenCL/OpenGL "
+                                                    "real time)");
+  if (args.threads < 0) throw InputError("--threads must be >= 0");
+  const auto limit = limit_threads(args.threads);
+
+  const bool png_only = ends_with(args.output, ".png");
+  if (!png_only && !ends_with(args.output, ".exr"))
+    throw InputError("-o '" + args.output + "': the output must end in .exr (EXR + PNG preview) or .png");
+  const std::string png = png_only ? args.output : replace_extension(args.output, ".png");
+  Scene scene = make_scene(args);
+  const std::string source = args.input.empty() ? "embedded:1crn.pdb" : args.input;
+  check_frame_memory(scene.image.width, scene.image.height, source);
+  ImageOutputOptions encoding;
+  encoding.png_bits = scene.image.png_bits;
+  encoding.dpi = scene.image.dpi;
+  if (!rt && !args.ao.empty() && scene.ao.method != AoMethod::Ray && scene.ao.method != AoMethod::None)
+    throw UsageError("render", "--ao " + args.ao + " is a real-time approximation: use it with --backend rt (ref renders "
+                                         "ray AO)");
+  if (rt && !args.ao.empty() && scene.ao.method == AoMethod::Ray)
+    throw UsageError("render", "--ao ray is the reference's: use --backend ref, or --ao object|screen|darkening|none "
+                               "with rt");
+  // The trajectory: the command line's, else the scene's "trajectory" key (whose settings
+  // the command line's flags override).
+  TrajectorySpec traj = scene.trajectory.value_or(TrajectorySpec{});
+  if (!args.trajectory.empty()) traj.path = args.trajectory;
+  if (args.frames != ":") traj.frames = args.frames;
+  if (!args.fit.empty()) traj.fit = args.fit;
+  traj.unwrap = traj.unwrap || args.unwrap;
+  if (args.smooth != 1) traj.smooth = args.smooth;
+  if (traj.path.empty() && (args.frames != ":" || !args.fit.empty() || args.unwrap || args.smooth != 1))
+    throw UsageError("render", std::string(args.frames != ":" ? "--frames"
+                                           : args.unwrap      ? "--unwrap"
+                                           : args.smooth != 1 ? "--smooth"
+                                                              : "--fit") +
+                                   " needs a TRAJECTORY after the structure (or a scene with a \"trajectory\")");
+  if (traj.path.empty()) {
+    // Created now, so that an output that cannot be written fails before the render.
+    FrameOutput output(png_only ? "" : args.output, png, encoding);
+    load_scene_structures(scene);
+    Backends backends;
+    render_one(args, source, scene, std::nullopt, output, png_only ? png : args.output + ", " + png, backends);
+    return 0;
+  }
+  // A trajectory: the scene's first structure is the topology; each frame of --frames puts
+  // its coordinates in and is rendered to -o with %d the frame index, the camera framed on
+  // the first frame of the range and kept for all (a movie does not jump).
+  if (scene.structures.size() != 1)
+    throw UsageError("render", "a trajectory needs a scene with one structure (the topology), not " +
+                                   std::to_string(scene.structures.size()));
+  frame_path(args.output, 0);  // the pattern is checked before anything is read
+  load_scene_structures(scene);
+  TrajectoryFrames tf(traj.path, traj.frames, *scene.structures[0].data, traj.fit.empty() ? "none" : traj.fit,
+                      {traj.unwrap, traj.smooth});
+  FrameDistributor dist;  // under mpirun: the frames spread over the ranks
+  std::optional<Camera> camera;
+  if (dist.distributed()) {
+    // Every rank frames the first frame of the range, as one process does.
+    tf.load(tf.frames()[0]);
+    scene.structures[0].data = traj.fit.empty() ? tf.structure() : tf.fitted_structure();
+    camera = make_camera(scene, build_geometry(scene));
+  }
+  size_t done = 0;
+  bool failed = false;
+  Backends backends;
+  dist.begin(tf.frames().size());
+  while (const std::optional<size_t> i = dist.next()) {
+    const size_t k = tf.frames()[*i];
+    try {
+      tf.load(k);
+      scene.structures[0].data = traj.fit.empty() ? tf.structure() : tf.fitted_structure();
+      const std::string exr_k = png_only ? "" : frame_path(args.output, k);
+      const std::string png_k = png_only ? frame_path(args.output, k) : replace_extension(exr_k, ".png");
+      FrameOutput output(exr_k, png_k, encoding);
+      std::map<std::string, std::string> meta{{"ocular:trajectory", traj.path},
+                                              {"ocular:frame", std::to_string(k)}};
+      if (tf.frame().time_ps) meta["ocular:time_ps"] = std::to_string(*tf.frame().time_ps);
+      if (!traj.fit.empty()) meta["ocular:fit_selection"] = traj.fit;
+      camera = render_one(args, source, scene, camera, output, png_only ? png_k : exr_k + ", " + png_k, backends, meta);
+      ++done;
+      if (!args.quiet)
+        std::fprintf(stderr, "ocular: frame %zu (%zu of %zu%s)%s\n", k, done, tf.frames().size(),
+                     dist.distributed() ? (" on MPI rank " + std::to_string(dist.rank())).c_str() : "",
+                     tf.rmsd_A() ? (": fit RMSD " + std::to_string(*tf.rmsd_A()) + " A").c_str() : "");
+    } catch (const std::exception& e) {
+      if (!dist.distributed()) throw;
+      // One rank's bad frame: said here (its files are not written), the other frames go
+      // on, and the run fails at the end.
+      std::fprintf(stderr, "ocular: error: MPI rank %d: frame %zu: %s\n", dist.rank(), k, e.what());
+      failed = true;
+    }
+  }
+  if (dist.any(failed)) return 1;
   return 0;
 }
+
 
 }  // namespace
 
@@ -343,7 +473,16 @@ Runner add_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Render a scene (or a structure file) to a multi-layer EXR and a PNG");
   cmd->add_option(
       "scene", args->input,
-      "Scene .json, or a structure file (.pdb/.cif/.ent, optionally .gz); default: embedded crambin (1CRN)");
+      "Scene .json, or a structure file (.pdb/.cif/.ent/.gro, optionally .gz); default: embedded crambin (1CRN)");
+  cmd->add_option("trajectory", args->trajectory,
+                  "Trajectory of the structure (XTC, TRR, DCD, multi-model PDB): one image a frame; -o then "
+                  "needs %d, e.g. out_%05d.exr");
+  cmd->add_option("--frames", args->frames, "Frames A:B[:STEP] of the trajectory (0-based, B exclusive) [default: all]");
+  cmd->add_flag("--unwrap", args->unwrap, "Make molecules split across the periodic box whole in each frame");
+  cmd->add_option("--smooth", args->smooth,
+                  "Average each frame over a window of W frames (odd), superposed on the --fit atoms");
+  cmd->add_option("--fit", args->fit,
+                  "Superpose each frame onto frame 0 on these atoms before rendering (e.g. \"name CA\")");
   cmd->add_option("-o,--output", args->output, "Output .exr (a .png preview is written beside it) or .png")
       ->capture_default_str();
   cmd->add_option("--backend", args->backend, "Backend: ref (Embree reference) or rt (OpenCL + OpenGL real time)")

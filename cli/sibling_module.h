@@ -12,8 +12,12 @@ struct CommandLine {
 };
 const CommandLine& module_command_line();
 
-// Loads `file` (e.g. "ocular-area-grids.so") from the folder of the calling module and
-// returns its ocular_module_main(argc, argv); DeviceError (exit 3) when it cannot be loaded.
+// Loads `file` (e.g. "ocular-area-grids.so") from the folder of the calling module (it
+// stays loaded); DeviceError (exit 3) naming it when it cannot be loaded.
+void* load_sibling_module(const char* file);
+// A symbol of a loaded module; DeviceError naming both when it is missing.
+void* sibling_symbol(void* module, const char* file, const char* symbol);
+// load_sibling_module(file), then its ocular_module_main(argc, argv).
 int run_sibling_module(const char* file, const CommandLine& command_line);
 
 }  // namespace ocular::cli

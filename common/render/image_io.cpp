@@ -9,6 +9,8 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -342,6 +344,23 @@ void add_resolution(OIIO::ImageSpec& spec, double dpi) {
   spec.attribute("ResolutionUnit", "in");
 }
 
+// The EXR's DateTime (OpenImageIO writes the current time otherwise): SOURCE_DATE_EPOCH
+// (seconds since 1970, the reproducible-builds convention) when set, so that two runs of
+// the same scene, or one run spread over MPI ranks, give byte-identical files.
+void add_reproducible_date(OIIO::ImageSpec& spec) {
+  const char* epoch = std::getenv("SOURCE_DATE_EPOCH");
+  if (!epoch || !*epoch) return;
+  char* end = nullptr;
+  const long long t = std::strtoll(epoch, &end, 10);
+  if (*end != '\0' || t < 0 || t > 253402300799LL) return;  // not a plain date up to year 9999: ignored
+  const std::time_t tt = std::time_t(t);
+  std::tm utc{};
+  gmtime_r(&tt, &utc);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &utc);
+  spec.attribute("DateTime", buf);
+}
+
 void write_exr_temporary(const Frame& frame, AtomicFile& file, const std::string& path, const ImageOutputOptions& opt) {
   std::vector<std::string> names;
   std::vector<ChannelSource> sources;
@@ -355,6 +374,7 @@ void write_exr_temporary(const Frame& frame, AtomicFile& file, const std::string
   add_resolution(spec, opt.dpi);
   for (const auto& kv : frame.metadata) spec.attribute(kv.first, kv.second);
   spec.attribute("ocular:background", background_attribute(frame));
+  add_reproducible_date(spec);
   if (frame.world_to_camera.size() == 16) spec.attribute("worldtocamera", OIIO::TypeMatrix44, frame.world_to_camera.data());
   if (frame.world_to_ndc.size() == 16) spec.attribute("worldtoNDC", OIIO::TypeMatrix44, frame.world_to_ndc.data());
   const size_t w = size_t(frame.width);

@@ -11,4 +11,4 @@ add_library(ocular_scene STATIC
   value_checks.cpp
   strict_json.cpp
 )
-target_link_libraries(ocular_scene PUBLIC ocular_chem TBB::tbb PRIVATE nlohmann_json::nlohmann_json ocular_scenes_embedded)
+target_link_libraries(ocular_scene PUBLIC ocular_chem ocular_traj TBB::tbb PRIVATE nlohmann_json::nlohmann_json ocular_scenes_embedded)

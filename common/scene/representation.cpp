@@ -91,6 +91,9 @@ SceneGeometry build_geometry(const Scene& scene, GeometryStats* stats) {
     const StructureSource& src = scene.structures[size_t(rep.structure)];
     if (!src.data) throw InputError("representation " + std::to_string(r) + ": structure not loaded: " + src.path);
     const Structure& s = *src.data;
+    if (!s.has_coordinates)
+      throw InputError(src.path + ": a topology without coordinates (PSF): give a trajectory after it "
+                                  "(ocular render TOPOLOGY TRAJECTORY)");
     const std::vector<uint8_t> mask = evaluate_selection(s, rep.selection);
     size_t selected = size_t(std::count(mask.begin(), mask.end(), uint8_t(1)));
     st.atoms_selected += selected;

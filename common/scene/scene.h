@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -180,6 +181,17 @@ struct ValidationSpec {
   std::vector<MetricBound> expect;
 };
 
+// A trajectory of the scene's structure (docs/trajectories.md): `ocular render SCENE` then
+// renders its frames as `ocular render TOPOLOGY TRAJECTORY` does (the command line's
+// --frames, --fit, --unwrap and --smooth, when given, win).
+struct TrajectorySpec {
+  std::string path;                // resolved against the scene's folder
+  std::string frames = ":";        // A:B[:STEP], 0-based, B exclusive
+  std::string fit;                 // superpose onto frame 0 on these atoms (empty: no fit)
+  bool unwrap = false;             // make molecules whole in the periodic box
+  size_t smooth = 1;               // window of frames averaged (odd)
+};
+
 struct Scene {
   std::string base_dir;            // folder of the scene file (structure paths are relative to it)
   std::vector<StructureSource> structures;
@@ -192,6 +204,7 @@ struct Scene {
   RenderSpec render;
   AovRequest aovs;
   ValidationSpec validation;
+  std::optional<TrajectorySpec> trajectory;  // key "trajectory"; one structure only
 };
 
 }  // namespace ocular

@@ -18,6 +18,7 @@
 #include "common/scene/metric_names.h"
 #include "common/scene/strict_json.h"
 #include "common/scene/value_checks.h"
+#include "common/traj/frame_range.h"
 
 namespace ocular {
 
@@ -91,6 +92,35 @@ StructureSource parse_structure(const Node& n, const std::string& base_dir) {
   }
   src.path = resolve_path(path, base_dir);
   return src;
+}
+
+// "trajectory": "traj.xtc" or {"path", "frames", "fit", "unwrap", "smooth"}.
+TrajectorySpec parse_trajectory(const Node& n, const std::string& base_dir) {
+  TrajectorySpec t;
+  std::string path;
+  if (n.j.is_string()) {
+    path = get_nonempty_string(n);
+  } else {
+    if (!n.j.is_object()) n.fail("expected a path string or an object {\"path\": ..., \"frames\": ...}, got " + describe(n.j));
+    check_keys(n, {"path", "frames", "fit", "unwrap", "smooth"});
+    path = get_nonempty_string(required(n, "path"));
+    if (auto c = opt(n, "frames")) {
+      t.frames = get_nonempty_string(*c);
+      try {
+        parse_frame_range(t.frames, "frames");
+      } catch (const InputError& e) {
+        c->fail(e.what());
+      }
+    }
+    if (auto c = opt(n, "fit")) t.fit = get_selection(*c);
+    if (auto c = opt(n, "unwrap")) t.unwrap = get_bool(*c);
+    if (auto c = opt(n, "smooth")) {
+      t.smooth = size_t(get_integer(*c, 1, 1001));
+      if (t.smooth % 2 == 0) c->fail("the smoothing window must be an odd number of frames");
+    }
+  }
+  t.path = resolve_path(path, base_dir);
+  return t;
 }
 
 ColorSpec parse_color(const Node& n) {
@@ -344,7 +374,7 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
   const Json root = parse_text(text, file_for_messages);
   const Node n{root, "$", file_for_messages};
   check_keys(n, {"structures", "representations", "camera", "lights", "material", "image", "ao", "render", "aovs",
-                 "validate"});
+                 "validate", "trajectory"});
   Scene s;
   s.base_dir = absolute_dir(base_dir);
 
@@ -368,6 +398,10 @@ Scene parse_scene_json(const std::string& text, const std::string& file_for_mess
     }
   }
 
+  if (auto c = opt(n, "trajectory")) {
+    if (s.structures.size() != 1) c->fail("a trajectory needs exactly one structure (its topology)");
+    s.trajectory = parse_trajectory(*c, s.base_dir);
+  }
   if (auto c = opt(n, "camera")) s.camera = parse_camera(*c);
   if (auto c = opt(n, "lights")) {
     expect_array(*c);
@@ -438,6 +472,10 @@ std::string scene_to_json(const Scene& s) {
   Json j;
   j["structures"] = Json::array();
   for (const auto& src : s.structures) j["structures"].push_back({{"path", src.path}, {"model", src.model}});
+  if (s.trajectory)
+    j["trajectory"] = {{"path", s.trajectory->path},     {"frames", s.trajectory->frames},
+                       {"fit", s.trajectory->fit},       {"unwrap", s.trajectory->unwrap},
+                       {"smooth", s.trajectory->smooth}};
   j["representations"] = Json::array();
   for (const auto& r : s.representations) {
     j["representations"].push_back({{"type", to_string(r.type)},

@@ -224,7 +224,7 @@ TEST(SceneJson, UnknownKeysSuggestTheNearestKnownKey) {
             "scene.json: $.material.Ambient: unknown key (did you mean \"ambient\"?)");
   EXPECT_EQ(error_of(with(R"(, "zzzzzz": 1)")),
             "scene.json: $.zzzzzz: unknown key (known keys: \"structures\", \"representations\", \"camera\", "
-            "\"lights\", \"material\", \"image\", \"ao\", \"render\", \"aovs\", \"validate\")");
+            "\"lights\", \"material\", \"image\", \"ao\", \"render\", \"aovs\", \"validate\", \"trajectory\")");
   EXPECT_EQ(error_of(with(R"(, "render": {"my key": 1})")),
             "scene.json: $.render[\"my key\"]: unknown key (known keys: \"spp\", \"ao_rays_per_sample\", \"target_error\", "
             "\"time_budget_s\", \"seed\")");
@@ -692,4 +692,34 @@ TEST(SceneJson, RadiiKeyAndProbeRange) {
 }
 
 }  // namespace
+TEST(SceneJson, TrajectoryKey) {
+  const Scene plain = parse(with(R"(, "trajectory": "md/traj.xtc")"));
+  ASSERT_TRUE(plain.trajectory.has_value());
+  EXPECT_EQ(plain.trajectory->path, "/data/scenes/md/traj.xtc");
+  EXPECT_EQ(plain.trajectory->frames, ":");
+  EXPECT_TRUE(plain.trajectory->fit.empty());
+  const Scene full = parse(with(
+      R"(, "trajectory": {"path": "/md/t.dcd", "frames": "10:100:5", "fit": "name CA", "unwrap": true, "smooth": 3})"));
+  ASSERT_TRUE(full.trajectory.has_value());
+  EXPECT_EQ(full.trajectory->path, "/md/t.dcd");
+  EXPECT_EQ(full.trajectory->frames, "10:100:5");
+  EXPECT_EQ(full.trajectory->fit, "name CA");
+  EXPECT_TRUE(full.trajectory->unwrap);
+  EXPECT_EQ(full.trajectory->smooth, 3u);
+  EXPECT_FALSE(parse(with("")).trajectory.has_value());
+  // The round trip keeps it.
+  const Scene again = parse(scene_to_json(full));
+  ASSERT_TRUE(again.trajectory.has_value());
+  EXPECT_EQ(again.trajectory->frames, "10:100:5");
+  // Errors name the key.
+  EXPECT_NE(error_of(with(R"(, "trajectory": {"path": "t.xtc", "frames": "5:2"})")).find("$.trajectory.frames"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(R"(, "trajectory": {"path": "t.xtc", "smooth": 4})")).find("odd"), std::string::npos);
+  EXPECT_NE(error_of(with(R"(, "trajectory": {"path": "t.xtc", "fit": "name CA and"})")).find("$.trajectory.fit"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(R"(, "trajectory": {"path": "t.xtc", "frame": "1"})")).find("frame"), std::string::npos);
+  EXPECT_NE(error_of(R"({"structures": ["a.pdb", "b.pdb"], "trajectory": "t.xtc"})").find("exactly one structure"),
+            std::string::npos);
+}
+
 }  // namespace ocular

@@ -105,6 +105,9 @@ SurfaceMeasure measure_exact_surface(const Scene& scene, size_t representation, 
   const StructureSource& src = scene.structures.at(size_t(rep.structure));
   if (!src.data) throw InputError("surface areas: structure not loaded: " + src.path);
   const Structure& s = *src.data;
+  if (!s.has_coordinates)
+    throw InputError(src.path + ": a topology without coordinates (PSF): give a trajectory after it "
+                                "(ocular area TOPOLOGY TRAJECTORY)");
 
   SurfaceMeasure m;
   m.surface = *kind;
