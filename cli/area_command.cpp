@@ -38,6 +38,7 @@
 #include "common/base/atomic_file.h"
 #include "common/base/error.h"
 #include "common/base/mesh_io.h"
+#include "common/base/svg_line_plot.h"
 #include "common/chem/protor_radii.h"
 #include "common/chem/selection.h"
 #include "common/scene/representation.h"
@@ -75,6 +76,7 @@ struct AreaArgs {
   std::string trajectory;          // with it: one measure a frame (trajectory_frames.h)
   std::string frames = ":";
   std::string csv;
+  std::string plot;
   std::string fit_selection = "protein and name CA";
   bool unwrap = false;
   size_t smooth = 1;
@@ -196,8 +198,12 @@ std::string csv_cell(const nlohmann::json& v) {
 // "frames": [...]} at the end; --csv FILE: the frames' scalar keys as a table (written
 // atomically, checked writable before any frame is read).
 int run_area_series(const AreaArgs& args, Scene scene, const std::function<nlohmann::json(const Scene&)>& measure) {
-  std::unique_ptr<AtomicFile> csv;
+  std::unique_ptr<AtomicFile> csv, plot;
   if (!args.csv.empty()) csv = std::make_unique<AtomicFile>(args.csv);
+  if (!args.plot.empty()) {
+    if (!ends_with(args.plot, ".svg")) throw InputError("--plot '" + args.plot + "': the file must end in .svg");
+    plot = std::make_unique<AtomicFile>(args.plot);
+  }
   try {
     check_selection_syntax(args.fit_selection);
   } catch (const InputError& e) {
@@ -281,6 +287,34 @@ int run_area_series(const AreaArgs& args, Scene scene, const std::function<nlohm
     out.close();
     if (!out) fail_output(args.csv, "writing", errno);
     csv->commit();
+  }
+  if (plot) {
+    // Against time where every frame has one, else the frame index; area, then volume and
+    // RMSD where there are.
+    bool timed = true, volumes = true, rmsds = true;
+    for (const nlohmann::json& f : frames) {
+      timed = timed && f["time_ps"].is_number();
+      volumes = volumes && f["volume_A3"].is_number();
+      rmsds = rmsds && f["rmsd_A"].is_number();
+    }
+    std::vector<double> x;
+    std::vector<PlotSeries> series{{args.surface + " area (A^2)", {}}};
+    if (volumes) series.push_back({args.surface + " volume (A^3)", {}});
+    if (rmsds) series.push_back({"RMSD of " + args.fit_selection + " (A)", {}});
+    for (const nlohmann::json& f : frames) {
+      x.push_back(timed ? f["time_ps"].get<double>() : f["frame"].get<double>());
+      series[0].y.push_back(f["total_area_A2"].get<double>());
+      if (volumes) series[1].y.push_back(f["volume_A3"].get<double>());
+      if (rmsds) series.back().y.push_back(f["rmsd_A"].get<double>());
+    }
+    auto base = [](const std::string& p) { return p.substr(p.find_last_of('/') + 1); };
+    const std::string svg =
+        svg_line_plot(base(args.path) + " + " + base(args.trajectory), timed ? "time (ps)" : "frame", x, series);
+    std::ofstream out(plot->temp_path(), std::ios::binary);
+    out << svg;
+    out.close();
+    if (!out) fail_output(args.plot, "writing", errno);
+    plot->commit();
   }
   if (args.json) {
     const nlohmann::json doc = {{"format_version", kAreaJsonVersion}, {"topology", args.path},
@@ -475,10 +509,11 @@ int run_ses_area(const AreaArgs& args) {
 }
 
 int run_area(const AreaArgs& args) {
-  if (args.trajectory.empty() && (args.frames != ":" || !args.csv.empty() ||
+  if (args.trajectory.empty() && (args.frames != ":" || !args.csv.empty() || !args.plot.empty() ||
                                   args.fit_selection != "protein and name CA" || args.unwrap || args.smooth != 1))
     throw UsageError("area", std::string(args.frames != ":" ? "--frames"
                                          : !args.csv.empty() ? "--csv"
+                                         : !args.plot.empty() ? "--plot"
                                          : args.unwrap       ? "--unwrap"
                                          : args.smooth != 1  ? "--smooth"
                                                              : "--fit-selection") +
@@ -579,6 +614,7 @@ Runner add_area_command(CLI::App& app) {
                   "Trajectory (XTC, TRR, DCD or multi-model PDB): one measure a frame of --frames");
   cmd->add_option("--frames", args->frames, "Frames A:B[:STEP] of the trajectory (0-based, B exclusive) [default: all]");
   cmd->add_option("--csv", args->csv, "With a trajectory: also write the per-frame values as a CSV table");
+  cmd->add_option("--plot", args->plot, "With a trajectory: also plot area, volume and RMSD against time (.svg)");
   cmd->add_flag("--unwrap", args->unwrap,
                 "With a trajectory: make molecules split across the periodic box whole in each frame");
   cmd->add_option("--smooth", args->smooth,

@@ -6,6 +6,7 @@ add_library(ocular_base STATIC
   interrupt_cleanup.cpp
   mesh_io.cpp
   resource_limits.cpp
+  svg_line_plot.cpp
   temporary_folder.cpp
   triangle_mesh.cpp
 )

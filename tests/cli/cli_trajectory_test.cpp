@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "tests/support/test_paths.h"
@@ -82,8 +83,21 @@ TEST(CliTrajectory, AStructureAsItsOwnOneFrameTrajectoryGivesTheSameArea) {
 TEST(CliTrajectory, CsvIsTheSameSeriesAsATable) {
   const std::string dir = make_temp_dir("cli_traj_csv");
   const CommandResult r = run_ocular("area " + traj("sampletrajectory.gro") + " " + traj("sampletrajectory.xtc") +
-                                     " --frames 0:4 --csv '" + dir + "/a.csv'");
+                                     " --frames 0:4 --surface ses --csv '" + dir + "/a.csv' --plot '" + dir + "/a.svg'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The plot: area, volume and RMSD panels against time, one marker a frame in each.
+  std::ifstream svg_in(dir + "/a.svg");
+  const std::string svg((std::istreambuf_iterator<char>(svg_in)), {});
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u) << svg.substr(0, 80);
+  size_t markers = 0;
+  for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++markers;
+  EXPECT_EQ(markers, 12u);  // 4 frames x (area, volume, RMSD)
+  EXPECT_NE(svg.find("time (ps)"), std::string::npos);
+  EXPECT_NE(svg.find("ses volume (A^3)"), std::string::npos);
+  EXPECT_EQ(svg.find("nan"), std::string::npos);
+  expect_error(run_ocular("area " + traj("sampletrajectory.gro") + " " + traj("sampletrajectory.xtc") + " --plot '" +
+                          dir + "/a.png'"),
+               1, "must end in .svg");
   std::ifstream in(dir + "/a.csv");
   std::string header, line;
   ASSERT_TRUE(std::getline(in, header));

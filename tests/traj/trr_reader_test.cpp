@@ -226,19 +226,7 @@ void compare_with_oracles(const std::string& path, const std::vector<std::string
 }
 
 std::string expect_input_error(const std::string& path, bool read_frames = true) {
-  try {
-    auto r = open_trr(path);
-    TrajectoryFrame f;
-    if (read_frames)
-      for (size_t k = 0; k < r->frame_count(); ++k) r->read_frame(k, &f);
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-    EXPECT_EQ(m.rfind(path + ": ", 0), 0u) << m;
-    return m;
-  }
-  ADD_FAILURE() << path << ": no InputError";
-  return "";
+  return xdr_test::expect_input_error(open_trr, path, read_frames);
 }
 
 // ---- MDAnalysis' files ----

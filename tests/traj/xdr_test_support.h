@@ -119,6 +119,25 @@ inline std::string run_python_script(const std::string& tag, const char* script,
       GTEST_SKIP() << ::ocular::xdr_test::python() << " cannot import " module " (not installed?)";             \
   } while (0)
 
+// The one-line InputError (starting with the path) that opening `path` with `open` and
+// reading every frame throws; a test failure if none is thrown.
+inline std::string expect_input_error(const std::function<std::unique_ptr<TrajectoryReader>(const std::string&)>& open,
+                                      const std::string& path, bool read_frames) {
+  try {
+    auto r = open(path);
+    TrajectoryFrame f;
+    if (read_frames)
+      for (size_t k = 0; k < r->frame_count(); ++k) r->read_frame(k, &f);
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    EXPECT_EQ(m.rfind(path + ": ", 0), 0u) << m;
+    return m;
+  }
+  ADD_FAILURE() << path << ": no InputError";
+  return "";
+}
+
 // `trials` damaged copies of `bytes` (1 to `max_edits` random byte changes, bit flips,
 // cuts and insertions each), written to `path` and read through `open`: every frame reads
 // with finite coordinates within 1e7 A, or fails with a one-line InputError.

@@ -443,19 +443,7 @@ TEST(XtcReader, UncompressedNonFiniteCoordinateIsAnError) {
 // ---- damaged files ----
 
 std::string expect_input_error(const std::string& path, bool read_frames = true) {
-  try {
-    auto r = open_xtc(path);
-    TrajectoryFrame f;
-    if (read_frames)
-      for (size_t k = 0; k < r->frame_count(); ++k) r->read_frame(k, &f);
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-    EXPECT_EQ(m.rfind(path + ": ", 0), 0u) << m;
-    return m;
-  }
-  ADD_FAILURE() << path << ": no InputError";
-  return "";
+  return xdr_test::expect_input_error(open_xtc, path, read_frames);
 }
 
 TEST(XtcReader, TruncatedAfterFiveFramesOpensWithThem) {
