@@ -61,6 +61,7 @@ struct RenderArgs {
   std::string fit;              // superpose each frame onto frame 0 on these atoms (empty: no fit)
   bool unwrap = false;
   size_t smooth = 1;
+  size_t interpolate = 1;       // images a frame step: N - 1 in-between images, linear in coordinates
 };
 
 // "out_%05d.exr" with frame 7 -> "out_00007.exr": exactly one %d conversion (flags 0 and a
@@ -399,11 +400,13 @@ int run_render(const RenderArgs& args) {
   if (!args.fit.empty()) traj.fit = args.fit;
   traj.unwrap = traj.unwrap || args.unwrap;
   if (args.smooth != 1) traj.smooth = args.smooth;
-  if (traj.path.empty() && (args.frames != ":" || !args.fit.empty() || args.unwrap || args.smooth != 1))
-    throw UsageError("render", std::string(args.frames != ":" ? "--frames"
-                                           : args.unwrap      ? "--unwrap"
-                                           : args.smooth != 1 ? "--smooth"
-                                                              : "--fit") +
+  if (traj.path.empty() &&
+      (args.frames != ":" || !args.fit.empty() || args.unwrap || args.smooth != 1 || args.interpolate != 1))
+    throw UsageError("render", std::string(args.frames != ":"       ? "--frames"
+                                           : args.unwrap            ? "--unwrap"
+                                           : args.smooth != 1       ? "--smooth"
+                                           : args.interpolate != 1  ? "--interpolate"
+                                                                    : "--fit") +
                                    " needs a TRAJECTORY after the structure (or a scene with a \"trajectory\")");
   if (traj.path.empty()) {
     // Created now, so that an output that cannot be written fails before the render.
@@ -431,28 +434,51 @@ int run_render(const RenderArgs& args) {
     scene.structures[0].data = traj.fit.empty() ? tf.structure() : tf.fitted_structure();
     camera = make_camera(scene, build_geometry(scene));
   }
+  // Images: one a frame, or with --interpolate N, N a step between consecutive frames of
+  // the range (image i: frames a = i / N and a + 1 at t = (i mod N) / N), and the last frame;
+  // then %d is the image's index, not the frame's.
+  const size_t n_interp = args.interpolate;
+  const size_t images = n_interp > 1 ? (tf.frames().size() - 1) * n_interp + 1 : tf.frames().size();
+  auto positions = [&](size_t k) {
+    tf.load(k);
+    return (traj.fit.empty() ? tf.structure() : tf.fitted_structure())->position;
+  };
+  auto between = std::make_shared<Structure>(*scene.structures[0].data);
   size_t done = 0;
   bool failed = false;
   Backends backends;
-  dist.begin(tf.frames().size());
+  dist.begin(images);
   while (const std::optional<size_t> i = dist.next()) {
-    const size_t k = tf.frames()[*i];
+    const size_t a = n_interp > 1 ? *i / n_interp : *i, j = n_interp > 1 ? *i % n_interp : 0;
+    const size_t k = tf.frames()[a];
+    const size_t index = n_interp > 1 ? *i : k;
     try {
-      tf.load(k);
-      scene.structures[0].data = traj.fit.empty() ? tf.structure() : tf.fitted_structure();
-      const std::string exr_k = png_only ? "" : frame_path(args.output, k);
-      const std::string png_k = png_only ? frame_path(args.output, k) : replace_extension(exr_k, ".png");
+      std::string shown = std::to_string(k);
+      if (j == 0) {
+        tf.load(k);
+        scene.structures[0].data = traj.fit.empty() ? tf.structure() : tf.fitted_structure();
+      } else {
+        const double t = double(j) / double(n_interp);
+        const std::vector<Vec3d> p0 = positions(k), p1 = positions(tf.frames()[a + 1]);
+        for (size_t n = 0; n < p0.size(); ++n) between->position[n] = p0[n] * (1 - t) + p1[n] * t;
+        between->has_coordinates = true;
+        scene.structures[0].data = between;
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%zu + %.4g", k, t);
+        shown = std::string(buf) + " of the way to " + std::to_string(tf.frames()[a + 1]);
+      }
+      const std::string exr_k = png_only ? "" : frame_path(args.output, index);
+      const std::string png_k = png_only ? frame_path(args.output, index) : replace_extension(exr_k, ".png");
       FrameOutput output(exr_k, png_k, encoding);
-      std::map<std::string, std::string> meta{{"ocular:trajectory", traj.path},
-                                              {"ocular:frame", std::to_string(k)}};
-      if (tf.frame().time_ps) meta["ocular:time_ps"] = std::to_string(*tf.frame().time_ps);
+      std::map<std::string, std::string> meta{{"ocular:trajectory", traj.path}, {"ocular:frame", shown}};
+      if (tf.frame().time_ps && j == 0) meta["ocular:time_ps"] = std::to_string(*tf.frame().time_ps);
       if (!traj.fit.empty()) meta["ocular:fit_selection"] = traj.fit;
       camera = render_one(args, source, scene, camera, output, png_only ? png_k : exr_k + ", " + png_k, backends, meta);
       ++done;
       if (!args.quiet)
-        std::fprintf(stderr, "ocular: frame %zu (%zu of %zu%s)%s\n", k, done, tf.frames().size(),
+        std::fprintf(stderr, "ocular: frame %s (%zu of %zu%s)%s\n", shown.c_str(), done, images,
                      dist.distributed() ? (" on MPI rank " + std::to_string(dist.rank())).c_str() : "",
-                     tf.rmsd_A() ? (": fit RMSD " + std::to_string(*tf.rmsd_A()) + " A").c_str() : "");
+                     tf.rmsd_A() && j == 0 ? (": fit RMSD " + std::to_string(*tf.rmsd_A()) + " A").c_str() : "");
     } catch (const std::exception& e) {
       if (!dist.distributed()) throw;
       // One rank's bad frame: said here (its files are not written), the other frames go
@@ -481,6 +507,9 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_flag("--unwrap", args->unwrap, "Make molecules split across the periodic box whole in each frame");
   cmd->add_option("--smooth", args->smooth,
                   "Average each frame over a window of W frames (odd), superposed on the --fit atoms");
+  cmd->add_option("--interpolate", args->interpolate,
+                  "N images a frame step (N - 1 in between, linear in the coordinates); %d is then the image index")
+      ->check(CLI::Range(size_t(1), size_t(1000)));
   cmd->add_option("--fit", args->fit,
                   "Superpose each frame onto frame 0 on these atoms before rendering (e.g. \"name CA\")");
   cmd->add_option("-o,--output", args->output, "Output .exr (a .png preview is written beside it) or .png")

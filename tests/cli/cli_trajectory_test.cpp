@@ -158,6 +158,29 @@ TEST(CliTrajectory, ASceneWithATrajectoryKeyRendersItsFrames) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(CliTrajectory, InterpolationAddsImagesBetweenFramesAndKeepsTheFramesThemselves) {
+  const std::string dir = make_temp_dir("cli_traj_interp");
+  const std::string base = "render " + traj("sampletrajectory.pdb") + " " + traj("sampletrajectory.xtc") +
+                           " --frames 0:3 --size 40x30 --spp 1 --ao-rays 1 -q";
+  ASSERT_EQ(run_ocular(base + " -o '" + dir + "/plain_%d.png'").exit_code, 0);
+  const CommandResult r = run_ocular(base + " --interpolate 4 -o '" + dir + "/i_%02d.png'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  for (int i = 0; i <= 8; ++i) EXPECT_TRUE(file_exists(dir + "/i_" + (i < 10 ? "0" : "") + std::to_string(i) + ".png")) << i;
+  EXPECT_FALSE(file_exists(dir + "/i_09.png"));
+  // Images 0, 4, 8 are frames 0, 1, 2 exactly (the same camera: framed on frame 0).
+  EXPECT_EQ(bytes(dir + "/i_00.png"), bytes(dir + "/plain_0.png"));
+  EXPECT_EQ(bytes(dir + "/i_04.png"), bytes(dir + "/plain_1.png"));
+  EXPECT_EQ(bytes(dir + "/i_08.png"), bytes(dir + "/plain_2.png"));
+  // An image in between is neither end.
+  EXPECT_NE(bytes(dir + "/i_02.png"), bytes(dir + "/plain_0.png"));
+  EXPECT_NE(bytes(dir + "/i_02.png"), bytes(dir + "/plain_1.png"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliTrajectory, UnwrapMakesTheSolvatedProteinWholeAgain) {
   // adk_oplsaa: AdK in water in a rhombic dodecahedron, each atom wrapped into the box by
   // GROMACS, so the protein is split across the box. Unwrapped, its Calpha RMSD after the fit
