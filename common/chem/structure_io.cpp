@@ -310,12 +310,36 @@ void check_number_field(const std::string& name, int line_no, const char* line, 
                                  "): beyond 1e7 A, the file is corrupt");
 }
 
-// Checks every ATOM/HETATM line (up to END) that gemmi would take without complaint.
+// An integer field as gemmi 0.5.7's read_int takes it (blanks, a sign, then digits up to
+// `width` columns): refused when its value does not fit an int, which gemmi would overflow
+// (undefined behaviour: its 10-column DBREF2 fields, found by fuzz_pdb).
+void check_int_field(const std::string& name, int line_no, const char* q, size_t len, size_t start, size_t width,
+                     const char* what) {
+  if (len <= start) return;
+  const size_t end = std::min(len, start + width);
+  size_t i = start;
+  while (i < end && q[i] == ' ') ++i;
+  if (i < end && (q[i] == '-' || q[i] == '+')) ++i;
+  long long v = 0;
+  for (; i < end && q[i] >= '0' && q[i] <= '9'; ++i) {
+    v = v * 10 + (q[i] - '0');
+    if (v > 2147483647LL)
+      fail_line(name, line_no, std::string(what) + " '" + std::string(q + start, end - start) + "' (columns " +
+                                   std::to_string(start + 1) + "-" + std::to_string(end) + "): out of range");
+  }
+}
+
+// Checks every ATOM/HETATM line (up to END) that gemmi would take without complaint, and
+// the integer fields gemmi could overflow.
 void check_pdb_lines(const std::string& text, const std::string& name, size_t max_len) {
   for_each_line(text, [&](int line_no, const char* q, size_t len) {
     len = std::min(len, max_len);
     if (len >= 3 && starts_with_ci(q, q + len, "END") && (len == 3 || q[3] == ' '))
       return false;  // gemmi stops at END
+    if (len >= 6 && starts_with_ci(q, q + len, "DBREF2")) {
+      check_int_field(name, line_no, q, len, 45, 10, "DBREF2 sequence begin");
+      check_int_field(name, line_no, q, len, 57, 10, "DBREF2 sequence end");
+    }
     if (is_atom_record(q, len)) {
       std::string rec = std::toupper(static_cast<unsigned char>(q[0])) == 'A' ? "ATOM" : "HETATM";
       if (len < 54)

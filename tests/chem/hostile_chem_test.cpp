@@ -110,6 +110,31 @@ TEST(HostileStructure, ShortConnectionRecordsAreReadSafely) {
   EXPECT_EQ(load_structure_from_memory(crlf + "\n" + kTwoResidues, "d.pdb").atom_count(), 5u);
 }
 
+TEST(HostileStructure, Dbref2NumbersGemmiWouldOverflowAreRefused) {
+  // Found by fuzz_pdb (UBSan, signed overflow in gemmi's read_int): DBREF2's sequence
+  // numbers are 10 columns wide, enough for values beyond an int.
+  std::string dbref2 = "DBREF2 1ABC A     P12345                           ";
+  dbref2.resize(45, ' ');
+  // Columns 46-55 and 58-67 (offsets 45 and 57), 10 each.
+  const std::string ok = dbref2 + "         1" + "  " + "        99";
+  EXPECT_EQ(load_structure_from_memory(ok + "\n" + kTwoResidues, "ok.pdb").atom_count(), 5u);
+  const std::string bad = dbref2 + "9999999999" + "  " + "        99";
+  try {
+    load_structure_from_memory(bad + "\n" + kTwoResidues, "bad.pdb");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad.pdb:1:"), std::string::npos) << m;
+    EXPECT_NE(m.find("columns 46-55"), std::string::npos) << m;
+  }
+  EXPECT_THROW(load_structure_from_memory(dbref2 + "         1" + "  " + "2147483648" + "\n" + kTwoResidues, "end.pdb"),
+               InputError);
+  // 2147483647 still fits.
+  EXPECT_EQ(
+      load_structure_from_memory(dbref2 + "2147483647" + "  " + "        99" + "\n" + kTwoResidues, "max.pdb").atom_count(),
+      5u);
+}
+
 TEST(HostileStructure, MmcifIntegersGemmiWouldWrapAreRefused) {
   const std::string cif =
       "data_x\nloop_\n_atom_site.group_PDB\n_atom_site.id\n_atom_site.type_symbol\n_atom_site.label_atom_id\n"
