@@ -186,7 +186,8 @@ void for_each_line(const std::string& text, Fn&& fn) {
 
 // gemmi 0.5.7 reads the SSBOND/LINK distance (columns 74-78) from a line of 73 or more
 // characters, and its number parser then reads up to three bytes past the
-// line (a heap overflow, found by fuzzing): such lines are padded to 80 columns first.
+// line (a heap overflow, found by fuzzing): such lines are padded to 80 columns first,
+// and so are short DBREF2 lines (below).
 void pad_connection_records(std::string& text) {
   std::string out;  // built only once a line needs padding
   size_t copied = 0;  // text[0, copied) is in `out`
@@ -194,11 +195,37 @@ void pad_connection_records(std::string& text) {
     // gemmi keeps a '\r' in the line's length, and tells records by their first four
     // letters in any case. (line[len] is '\0' at the end of the text.)
     const size_t raw = len + (line[len] == '\r' ? 1 : 0);
-    if (raw > 72 && raw < 80 &&
-        (starts_with_ci(line, line + len, "SSBO") || starts_with_ci(line, line + len, "LINK"))) {
+    // DBREF2 too, at any length below 80: gemmi reads its 10-column numbers at columns
+    // 46-55 and 58-67 even past the line's end, from what the previous line left in its
+    // buffer (an int overflow when that was digits, found by fuzzing).
+    const bool dbref2 = starts_with_ci(line, line + len, "DBREF2") && raw < 80;
+    if (dbref2 || (raw > 72 && raw < 80 &&
+                   (starts_with_ci(line, line + len, "SSBO") || starts_with_ci(line, line + len, "LINK")))) {
       const size_t end = size_t(line - text.data()) + len;
       out.append(text, copied, end - copied).append(80 - len, ' ');
       copied = end;
+    }
+    return true;
+  });
+  if (copied == 0) return;
+  out.append(text, copied, std::string::npos);
+  text.swap(out);
+}
+
+// gemmi 0.5.7 reads at most `max_len` characters of a line and discards the rest up to the
+// newline, but its discarding loop stops at the first byte >= 0x80 (a char compared as
+// > 0), so the rest of a long line after such a byte becomes a line of its own (found by
+// fuzzing: a "LINK" there read past its buffer). Lines are cut to `max_len` first, which
+// is what gemmi means to read. ('\r' counts in gemmi's length and goes with the cut.)
+void cut_long_lines(std::string& text, size_t max_len) {
+  std::string out;  // built only once a line needs cutting
+  size_t copied = 0;
+  for_each_line(text, [&](int, const char* line, size_t len) {
+    const size_t raw = len + (line[len] == '\r' ? 1 : 0);
+    if (raw > max_len) {
+      const size_t begin = size_t(line - text.data());
+      out.append(text, copied, begin + max_len - copied);
+      copied = begin + raw;  // the '\n' after it is copied with what follows
     }
     return true;
   });
@@ -599,6 +626,7 @@ Structure parse_text(std::string text, const std::string& name, const LoadOption
       if (text.back() != '\n') text += '\n';
       bool legacy = is_legacy_pdb(text);
       check_pdb_lines(text, name, legacy ? 72 : 120);
+      cut_long_lines(text, legacy ? 72 : 120);
       pad_connection_records(text);
       gemmi::PdbReadOptions po;
       if (legacy) po.max_line_length = 72;  // columns 73-80 hold ID + serial, not element

@@ -135,6 +135,21 @@ TEST(HostileStructure, Dbref2NumbersGemmiWouldOverflowAreRefused) {
       5u);
 }
 
+TEST(HostileStructure, LongLinesWithHighBytesDoNotSplitIntoRecords) {
+  // Found by fuzz_pdb (ASan, a read past a LINK line's buffer in gemmi): gemmi discards the
+  // rest of a line longer than 120 characters only up to the first byte >= 0x80, so what
+  // follows it was read as a line of its own, unchecked. Lines are cut to 120 columns first:
+  // the ATOM hidden after the byte is not an atom, and a LINK there is not read.
+  std::string line = "REMARK   1 ";
+  line.resize(130, 'x');
+  const std::string hidden_atom =
+      line + "\xb7" + "ATOM      5  CB  ALA A   2       5.000     nan   0.000  1.00 10.00           C";
+  EXPECT_EQ(load_structure_from_memory(hidden_atom + "\n" + kTwoResidues, "atom.pdb").atom_count(), 5u);
+  std::string link = "LINK         O   GLY A   1                 N   ALA A   2     1555   1555  ";
+  link.resize(75, ' ');
+  EXPECT_EQ(load_structure_from_memory(line + "\xff" + link + "\n" + kTwoResidues, "link.pdb").atom_count(), 5u);
+}
+
 TEST(HostileStructure, MmcifIntegersGemmiWouldWrapAreRefused) {
   const std::string cif =
       "data_x\nloop_\n_atom_site.group_PDB\n_atom_site.id\n_atom_site.type_symbol\n_atom_site.label_atom_id\n"
