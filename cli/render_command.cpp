@@ -443,6 +443,9 @@ int run_render(const RenderArgs& args) {
     tf.load(k);
     return (traj.fit.empty() ? tf.structure() : tf.fitted_structure())->position;
   };
+  // The two frames an in-between image lies on, read and processed once for all N - 1.
+  size_t pair_of = SIZE_MAX;
+  std::vector<Vec3d> p0, p1;
   auto between = std::make_shared<Structure>(*scene.structures[0].data);
   size_t done = 0;
   bool failed = false;
@@ -459,7 +462,11 @@ int run_render(const RenderArgs& args) {
         scene.structures[0].data = traj.fit.empty() ? tf.structure() : tf.fitted_structure();
       } else {
         const double t = double(j) / double(n_interp);
-        const std::vector<Vec3d> p0 = positions(k), p1 = positions(tf.frames()[a + 1]);
+        if (pair_of != a) {
+          p0 = positions(k);
+          p1 = positions(tf.frames()[a + 1]);
+          pair_of = a;
+        }
         for (size_t n = 0; n < p0.size(); ++n) between->position[n] = p0[n] * (1 - t) + p1[n] * t;
         between->has_coordinates = true;
         scene.structures[0].data = between;

@@ -14,7 +14,7 @@ using Mat4 = std::array<std::array<double, 4>, 4>;
 
 // Eigenvector of the largest eigenvalue of the symmetric 4x4 matrix `a` (cyclic Jacobi
 // rotations: converges quadratically; 4x4 needs a handful of sweeps).
-std::array<double, 4> top_eigenvector(Mat4 a, double* lambda) {
+std::array<double, 4> top_eigenvector(Mat4 a) {
   Mat4 v{};
   for (int i = 0; i < 4; ++i) v[i][i] = 1;
   for (int sweep = 0; sweep < 64; ++sweep) {
@@ -50,7 +50,6 @@ std::array<double, 4> top_eigenvector(Mat4 a, double* lambda) {
   int best = 0;
   for (int i = 1; i < 4; ++i)
     if (a[i][i] > a[best][best]) best = i;
-  *lambda = a[best][best];
   std::array<double, 4> q{v[0][best], v[1][best], v[2][best], v[3][best]};
   const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   for (double& x : q) x /= n;
@@ -106,14 +105,12 @@ Superposition superpose(const std::vector<Vec3d>& mobile, const std::vector<Vec3
                   {syz - szy, sxx - syy - szz, sxy + syx, szx + sxz},
                   {szx - sxz, sxy + syx, -sxx + syy - szz, syz + szy},
                   {sxy - syx, szx + sxz, syz + szy, -sxx - syy + szz}}};
-  double lambda = 0;
   Superposition out;
-  out.rotation = top_eigenvector(key, &lambda);
+  out.rotation = top_eigenvector(key);
   out.mobile_center = cm;
   out.reference_center = cr;
   // (E0 - 2 lambda) / n loses the RMSD to cancellation near 0 (about sqrt(eps) times the
   // sets' radius); the residual of the fitted points is exact to rounding.
-  (void)lambda;  // the eigenvalue is not needed beyond the eigenvector
   double sum = 0;
   for (size_t i = 0; i < n; ++i)
     sum += (weights.empty() ? 1.0 : weights[i]) * length2(out.apply(mobile[i]) - reference[i]);
