@@ -190,8 +190,8 @@ void TrrReader::build_index() {
         fail(0, r.at, r.what);
       }
       stop = r.status == HeaderStatus::Truncated
-                 ? xdr_truncated_warning(path(), size, frames, offset, r.needed)
-                 : xdr_damaged_warning(path(), r.at, frames, "frame " + std::to_string(frames) + ": " + r.what);
+                 ? xdr_truncated_warning(size, frames, offset, r.needed)
+                 : xdr_damaged_warning(r.at, frames, "frame " + std::to_string(frames) + ": " + r.what);
       break;
     }
     natoms = h.natoms;
@@ -212,9 +212,8 @@ void TrrReader::build_index() {
   natoms_ = size_t(natoms);
   index_ = std::move(index);
   if (without_x > 0)
-    warning_ = xdr_message(path(), std::to_string(without_x) + " of " + std::to_string(frames) +
-                                       " frames have no positions (x) and are skipped (frame numbers count the "
-                                       "frames with positions)");
+    warning_ = std::to_string(without_x) + " of " + std::to_string(frames) +
+               " frames have no positions (x) and are skipped (frame numbers count the frames with positions)";
   if (!stop.empty()) warning_ += (warning_.empty() ? "" : "; ") + stop;
 }
 

@@ -93,19 +93,18 @@ void append_to_frame_index(std::vector<uint64_t>* index, uint64_t value, const s
   index->push_back(value);
 }
 
-std::string xdr_truncated_warning(const std::string& path, uint64_t file_size, size_t complete_frames,
-                                  uint64_t frame_offset, uint64_t frame_bytes_needed) {
-  return xdr_message(path, "truncated at byte " + std::to_string(file_size) + " after " +
+std::string xdr_truncated_warning(uint64_t file_size, size_t complete_frames, uint64_t frame_offset,
+                                  uint64_t frame_bytes_needed) {
+  return "truncated at byte " + std::to_string(file_size) + " after " +
                                std::to_string(complete_frames) + " complete frames (frame " +
                                std::to_string(complete_frames) + " at byte " + std::to_string(frame_offset) +
                                " needs " + std::to_string(frame_bytes_needed) + " bytes, " +
-                               std::to_string(file_size - frame_offset) + " are left); the rest is ignored");
+                               std::to_string(file_size - frame_offset) + " are left); the rest is ignored";
 }
 
-std::string xdr_damaged_warning(const std::string& path, uint64_t at_byte, size_t complete_frames,
-                                const std::string& what) {
-  return xdr_message(path, "damaged at byte " + std::to_string(at_byte) + " after " + std::to_string(complete_frames) +
-                               " complete frames (" + what + "); the rest is ignored");
+std::string xdr_damaged_warning(uint64_t at_byte, size_t complete_frames, const std::string& what) {
+  return "damaged at byte " + std::to_string(at_byte) + " after " + std::to_string(complete_frames) +
+         " complete frames (" + what + "); the rest is ignored";
 }
 
 }  // namespace ocular

@@ -116,13 +116,13 @@ class XdrCursor {
 // Appends to a frame index, checking the memory limit each time the index would grow.
 void append_to_frame_index(std::vector<uint64_t>* index, uint64_t value, const std::string& path);
 
-// The warning of a reader that stopped indexing before the file's end:
-// "PATH: truncated at byte SIZE after K complete frames (frame K at byte OFF needs N bytes);
-// the rest is ignored", or "PATH: damaged at byte OFF after K complete frames (WHAT); the
-// rest is ignored".
-std::string xdr_truncated_warning(const std::string& path, uint64_t file_size, size_t complete_frames,
-                                  uint64_t frame_offset, uint64_t frame_bytes_needed);
-std::string xdr_damaged_warning(const std::string& path, uint64_t at_byte, size_t complete_frames,
-                                const std::string& what);
+// The warning of a reader that stopped indexing before the file's end (without the path:
+// TrajectoryReader::warning() is said by the caller, who names the file):
+// "truncated at byte SIZE after K complete frames (frame K at byte OFF needs N bytes); the
+// rest is ignored", or "damaged at byte OFF after K complete frames (WHAT); the rest is
+// ignored".
+std::string xdr_truncated_warning(uint64_t file_size, size_t complete_frames, uint64_t frame_offset,
+                                  uint64_t frame_bytes_needed);
+std::string xdr_damaged_warning(uint64_t at_byte, size_t complete_frames, const std::string& what);
 
 }  // namespace ocular

@@ -405,8 +405,8 @@ void XtcReader::build_index() {
         fail(0, r.at, r.what);
       }
       warning_ = r.status == HeaderStatus::Truncated
-                     ? xdr_truncated_warning(path(), size, k, offset, r.needed)
-                     : xdr_damaged_warning(path(), r.at, k, "frame " + std::to_string(k) + ": " + r.what);
+                     ? xdr_truncated_warning(size, k, offset, r.needed)
+                     : xdr_damaged_warning(r.at, k, "frame " + std::to_string(k) + ": " + r.what);
       break;
     }
     if (k == 0) natoms_ = size_t(h.natoms);

@@ -460,6 +460,7 @@ TEST(XtcReader, TruncatedAfterFiveFramesOpensWithThem) {
             std::string::npos)
       << r->warning();
   EXPECT_NE(r->warning().find("the rest is ignored"), std::string::npos) << r->warning();
+  EXPECT_EQ(r->warning().find(path), std::string::npos) << "the caller names the file: " << r->warning();
   EXPECT_EQ(r->warning().find('\n'), std::string::npos);
   // The five frames are those of the whole file.
   auto whole = open_xtc(sample_xtc());
