@@ -478,6 +478,7 @@ int run_ses_area(const AreaArgs& args) {
                                      {"concave", a.concave_patches}, {"spindle_saddles", a.spindle_saddles},
                                      {"overlapping_probes", a.overlapping_probes},
                                      {"cocircular_probes", a.cocircular_probes},
+                                     {"clipped_probes", a.clipped_probes},
                                      {"buried_atoms", a.buried_atoms}}}};
     if (args.per_atom) j["per_atom"] = per_atom_json(st, m);
     return j;
@@ -499,9 +500,10 @@ int run_ses_area(const AreaArgs& args) {
   if (args.per_atom) print_per_atom(s, m);
   if (m.atoms.empty()) std::printf("note: the selection matches no atoms\n");
   std::printf("patches: convex %.4f, saddle %.4f, concave %.4f A^2; %zu saddles (%zu spindle), %zu concave "
-              "(%zu overlapping, %zu cocircular), %zu buried atoms\n",
+              "(%zu overlapping, %zu cocircular, %zu clipped by moving probes), %zu buried atoms\n",
               area.convex_A2, area.saddle_A2, area.concave_A2, area.saddle_patches, area.spindle_saddles,
-              area.concave_patches, area.overlapping_probes, area.cocircular_probes, area.buried_atoms);
+              area.concave_patches, area.overlapping_probes, area.cocircular_probes, area.clipped_probes,
+              area.buried_atoms);
   std::printf("total area: %.6f A^2\n", m.exact_A2);
   std::printf("volume: %.6f A^3\n", area.volume_A3);
   std::printf("time: %.4f s\n", m.exact_s);

@@ -2,6 +2,7 @@ add_library(ocular_exact STATIC
   cap_region.cpp
   gaussian_implicit.cpp
   ses_area.cpp
+  ses_concave_clip.cpp
   ses_contour_buildup.cpp
   sphere_union_area.cpp
 )

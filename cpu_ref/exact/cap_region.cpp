@@ -150,7 +150,10 @@ void cover_circle(size_t j, Work& w) {
     if (k == j) continue;
     const Circle& ck = cs[k];
     const double g = dot(cj.n, ck.n);
-    if (g < cj.a * ck.a - cj.s * ck.s - 1e-12) continue;  // disjoint caps
+    // Disjoint caps: the axes farther apart than the two angular radii together, which
+    // needs those radii to sum to less than pi (a_j + a_k > 0): two caps larger than
+    // hemispheres always meet, however opposite their axes (cos is not monotonic past pi).
+    if (cj.a + ck.a > 0 && g < cj.a * ck.a - cj.s * ck.s - 1e-12) continue;
     const double beta = dot(ck.n, cj.e1), gamma = dot(ck.n, cj.e2);
     const double rho2 = beta * beta + gamma * gamma;  // |n_j x n_k|^2
     if (rho2 < kParallelCross2) {

@@ -5,6 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "common/base/error.h"
+#include "cpu_ref/exact/ses_concave_clip.h"
 
 // Why the patches need no clipping beyond what ses_contour_buildup.h lists (A = the set
 // of accessible probe centers, the complement of the open SAS balls; a surface point x is
@@ -60,6 +64,7 @@ SesArea ses_area_from_patches(const SesPatches& P, const std::vector<Vec3d>& cen
   for (const Vec3d& c : centers) O += c;
   O = O / double(n);
   double moment = 0;  // sum of integral (x - O).n dA
+  Vec3d normal{0, 0, 0};  // sum of integral n dA: 0 for a closed surface
 
   // Convex patches: x = c + r u, n = u.
   for (size_t i = 0; i < n; ++i) {
@@ -69,6 +74,7 @@ SesArea ses_area_from_patches(const SesPatches& P, const std::vector<Vec3d>& cen
     out.per_atom_A2[i] += A;
     out.convex_A2 += A;
     moment += r * A + dot(centers[i] - O, P.convex_unit_moment[i]) * (r * r);
+    normal += P.convex_unit_moment[i] * (r * r);
   }
 
   // Saddle patches: probe center q = t + rho w(psi), surface x = q + p v,
@@ -91,6 +97,9 @@ SesArea ses_area_from_patches(const SesPatches& P, const std::vector<Vec3d>& cen
       out.per_atom_A2[s.j] += Aj;
       out.saddle_A2 += Ai + Aj;
       moment += -p * (Ai + Aj) - p * (Tn * is * dpsi - ic * (W + rho * dpsi));
+      // n = -v: integral -p [axis is dpsi - ic (e1 (sin - sin) - e2 (cos - cos))].
+      const Vec3d Wv = s.e1 * (std::sin(arc.second) - std::sin(arc.first)) - s.e2 * (std::cos(arc.second) - std::cos(arc.first));
+      normal -= (s.axis * (is * dpsi) - Wv * ic) * p;
       ++out.saddle_patches;
     }
     out.spindle_saddles += rho < p;
@@ -99,6 +108,10 @@ SesArea ses_area_from_patches(const SesPatches& P, const std::vector<Vec3d>& cen
   // Concave patches: x = q + p u, outward normal -u: (x - O).n = -p - (q - O).u.
   // Computed in parallel, summed in index order (deterministic).
   std::vector<double> cA(P.concave.size()), cM(P.concave.size());
+  std::vector<Vec3d> cN(P.concave.size());
+  std::vector<double> sas(n);
+  for (size_t i = 0; i < n; ++i) sas[i] = radii[i] + p;
+  const ConcaveClipView view{centers, sas, P};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, P.concave.size(), 16), [&](const tbb::blocked_range<size_t>& range) {
     std::vector<SphereCap> caps;
     std::vector<Vec3d> d;
@@ -109,7 +122,12 @@ SesArea ses_area_from_patches(const SesPatches& P, const std::vector<Vec3d>& cen
       for (size_t k = 0; k < m; ++k) d[k] = normalize(centers[c.atoms[k]] - c.center);
       double unit_area = 0;
       Vec3d unit_mom{0, 0, 0};
-      if (c.overlaps.empty()) {
+      if (c.clipped()) {
+        // Clipped by moving probes: integrated (cpu_ref/exact/ses_concave_clip.h).
+        ConcaveIntegral ci_ = clipped_concave_integral(view, c);
+        unit_area = ci_.unit_area;
+        unit_mom = ci_.unit_moment;
+      } else if (c.overlaps.empty()) {
         // Fan of geodesic triangles (Van Oosterom & Strackee); moment = 1/2 sum over the
         // edges of (edge angle) * (unit normal of the edge's great circle).
         for (size_t f = 1; f + 1 < m; ++f) {
@@ -139,6 +157,7 @@ SesArea ses_area_from_patches(const SesPatches& P, const std::vector<Vec3d>& cen
       unit_area = std::max(0.0, unit_area);
       cA[ci] = unit_area * p * p;
       cM[ci] = -p * cA[ci] - dot(c.center - O, unit_mom) * (p * p);
+      cN[ci] = unit_mom * (-p * p);
     }
   });
   for (size_t ci = 0; ci < P.concave.size(); ++ci) {
@@ -146,18 +165,27 @@ SesArea ses_area_from_patches(const SesPatches& P, const std::vector<Vec3d>& cen
     for (uint32_t a : c.atoms) out.per_atom_A2[a] += cA[ci] / double(c.atoms.size());
     out.concave_A2 += cA[ci];
     moment += cM[ci];
+    normal += cN[ci];
     ++out.concave_patches;
     out.overlapping_probes += !c.overlaps.empty();
+    out.clipped_probes += c.clipped();
     out.cocircular_probes += c.atoms.size() > 3;
   }
   for (double a : out.per_atom_A2) out.total_A2 += a;
   out.volume_A3 = moment / 3;
+  out.normal_integral_A2 = normal;
   return out;
 }
 
 SesArea ses_area(const std::vector<Vec3d>& centers, const std::vector<double>& radii, double probe_A) {
   SesPatches P = ses_contour_buildup(centers, radii, probe_A);
-  return ses_area_from_patches(P, centers, radii);
+  SesArea a = ses_area_from_patches(P, centers, radii);
+  // Closure: a hole or a patch counted twice would make the volume wrong; refuse it.
+  const double open = length(a.normal_integral_A2);
+  if (!(open <= 1e-7 * std::max(1.0, a.total_A2)))
+    throw InputError("ses: internal check failed: the patches do not close (the normal integrates to " +
+                     std::to_string(open) + " A^2 of " + std::to_string(a.total_A2) + " A^2); please report");
+  return a;
 }
 
 }  // namespace ocular

@@ -12,6 +12,7 @@
 #include "common/base/error.h"
 #include "common/base/timer.h"
 #include "cpu_ref/exact/point_grid.h"
+#include "cpu_ref/exact/ses_concave_clip.h"
 
 namespace ocular {
 
@@ -20,11 +21,6 @@ namespace {
 constexpr double kTwoPi = 2 * kPi;
 constexpr double kParallelCross2 = 1e-24;  // |n_j x n_k|^2 below this: parallel axes (as in cap_region.cpp)
 constexpr double kOnSphere = 1e-12;        // a crossing point this close to a circle lies on it
-
-double wrap_2pi(double t) {
-  t = std::fmod(t, kTwoPi);
-  return t < 0 ? t + kTwoPi : t;
-}
 
 }  // namespace
 
@@ -217,8 +213,8 @@ void gather_atoms(std::vector<AtomResult>& per_atom, double p, SesPatches* out) 
   for (const SesConcave& c : out->concave) out->cocircular_probes += c.atoms.size() > 3;
 }
 
-// Step 5: probe-probe overlaps, and the singular configurations refused (see the header).
-void probe_overlaps_and_checks(const BuildContext& ctx, const std::vector<AtomResult>& per_atom, SesPatches* out) {
+// Step 5: probe-probe overlaps, and the concave patches that moving probes clip (see the header).
+void probe_overlaps_and_clips(const BuildContext& ctx, SesPatches* out) {
   const std::vector<Vec3d>& centers = ctx.centers;
   const std::vector<double>& R = ctx.R;
   const double p = ctx.p;
@@ -232,10 +228,10 @@ void probe_overlaps_and_checks(const BuildContext& ctx, const std::vector<AtomRe
     atom_saddles[out->saddles[k].i].push_back(uint32_t(k));
     atom_saddles[out->saddles[k].j].push_back(uint32_t(k));
   }
+  const ConcaveClipView view{centers, R, *out};
   using Range = tbb::blocked_range<size_t>;
   tbb::parallel_for(Range(0, out->concave.size(), 16), [&](const Range& range) {
     std::vector<uint32_t> cand, near_atoms, arcs_seen;
-    std::vector<Vec3d> samples;
     for (size_t k = range.begin(); k != range.end(); ++k) {
       SesConcave& P = out->concave[k];
       const Vec3d q = P.center;
@@ -272,40 +268,8 @@ void probe_overlaps_and_checks(const BuildContext& ctx, const std::vector<AtomRe
                                "-" + std::to_string(ib));
         }
       }
-      // Sample points of the polygon outside the fixed caps (barycentric grid, step 1/6,
-      // on each fan triangle, vertices excluded).
-      samples.clear();
-      const int N = 6;
-      for (size_t f = 1; f + 1 < m; ++f)
-        for (int u = 0; u <= N; ++u)
-          for (int v = 0; u + v <= N; ++v) {
-            int w = N - u - v;
-            if (u == N || v == N || w == N) continue;
-            Vec3d dv = normalize(dir[0] * double(u) + dir[f] * double(v) + dir[f + 1] * double(w));
-            bool in_cap = false;
-            for (auto& pc : pcaps) in_cap = in_cap || dot(dv, pc.first) > pc.second;
-            if (!in_cap) samples.push_back(q + dv * p);
-          }
-      if (samples.empty()) continue;
+      // Moving probes that clip the polygon (cpu_ref/exact/ses_concave_clip.h).
       ctx.grid.query(q, ctx.r_max + 3 * p, near_atoms);
-      // Probes rolling freely on an SAS sphere: the nearest position to x on sphere a is
-      // the radial projection y; strictly closer than p and exposed: not handled.
-      for (uint32_t a : near_atoms) {
-        if (out->buried[a] || length(centers[a] - q) >= R[a] + 2 * p) continue;
-        for (const Vec3d& x : samples) {
-          Vec3d dx = x - centers[a];
-          double l = length(dx);
-          if (!(std::fabs(l - R[a]) < p * (1 - 1e-7)) || l == 0) continue;
-          Vec3d y = centers[a] + dx * (R[a] / l);
-          bool exposed = true;
-          for (uint32_t b : per_atom[a].cutting)
-            if (length2(y - centers[b]) < R[b] * R[b] * (1 - 1e-9)) { exposed = false; break; }
-          if (exposed)
-            throw InputError("ses: singular SES not handled: the concave patch of the probe touching atoms " +
-                             atoms_text(P.atoms) + " is entered by the probe rolling on atom " + std::to_string(a));
-        }
-      }
-      // Probes rolling along arcs that do not end at this probe.
       arcs_seen.clear();
       for (uint32_t a : near_atoms) {
         if (length(centers[a] - q) >= R[a] + 2 * p) continue;
@@ -313,47 +277,7 @@ void probe_overlaps_and_checks(const BuildContext& ctx, const std::vector<AtomRe
       }
       std::sort(arcs_seen.begin(), arcs_seen.end());
       arcs_seen.erase(std::unique(arcs_seen.begin(), arcs_seen.end()), arcs_seen.end());
-      for (uint32_t si : arcs_seen) {
-        const SesSaddle& s = out->saddles[si];
-        const bool own = std::find(P.atoms.begin(), P.atoms.end(), s.i) != P.atoms.end() &&
-                         std::find(P.atoms.begin(), P.atoms.end(), s.j) != P.atoms.end();
-        Vec3d qr = q - s.ring_center;
-        double tq = wrap_2pi(std::atan2(dot(qr, s.e2), dot(qr, s.e1)));
-        // Cheap bound: the ring must come within 2 p of q.
-        double zq = dot(qr, s.axis);
-        double sq = std::sqrt(std::max(0.0, length2(qr) - zq * zq));
-        if (zq * zq + (sq - s.ring_radius) * (sq - s.ring_radius) >= 4 * p * p) continue;
-        // Azimuths of the ring positions closer than 2 p to q: |psi - tq| < omega.
-        double K = sq > 0 ? (zq * zq + sq * sq + s.ring_radius * s.ring_radius - 4 * p * p) / (2 * sq * s.ring_radius)
-                          : -2.0;
-        double omega = K <= -1 ? kPi : std::acos(std::min(1.0, K));
-        for (auto& arc : s.arcs) {
-          if (omega < kPi) {
-            double lo = wrap_2pi(tq - omega - arc.first);
-            bool meets = lo + 2 * omega >= kTwoPi || lo <= arc.second - arc.first;  // window meets the arc
-            if (!meets) continue;
-          }
-          if (own) {
-            double e1 = std::fabs(std::remainder(arc.first - tq, kTwoPi));
-            double e2 = std::fabs(std::remainder(arc.second - tq, kTwoPi));
-            if (std::min(e1, e2) < 1e-7) continue;  // the arc ends here: its far end's cap covers it
-          }
-          for (const Vec3d& xs : samples) {
-            Vec3d x = xs - s.ring_center;
-            double z = dot(x, s.axis);
-            Vec3d pr = x - s.axis * z;
-            double sr = length(pr);
-            double dist2 = z * z + (sr - s.ring_radius) * (sr - s.ring_radius);
-            if (!(dist2 < p * p * (1 - 1e-7))) continue;  // outside every probe on the ring: no angle needed
-            double t = wrap_2pi(std::atan2(dot(pr, s.e2), dot(pr, s.e1)));
-            double off = wrap_2pi(t - arc.first);
-            if (off > 1e-12 && off < arc.second - arc.first - 1e-12)
-              throw InputError("ses: singular SES not handled: the concave patch of the probe touching atoms " +
-                               atoms_text(P.atoms) + " is entered by the probe rolling over atoms " +
-                               std::to_string(s.i) + " and " + std::to_string(s.j));
-          }
-        }
-      }
+      find_concave_clips(view, arcs_seen, near_atoms, P);
     }
   });
 }
@@ -405,7 +329,7 @@ SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vec
   gather_atoms(per_atom, p, &out);
   out.timings.gather_s = lap();
   // Step 5.
-  if (p > 0 && !out.concave.empty()) probe_overlaps_and_checks(ctx, per_atom, &out);
+  if (p > 0 && !out.concave.empty()) probe_overlaps_and_clips(ctx, &out);
   out.timings.overlaps_s = lap();
   return out;
 }

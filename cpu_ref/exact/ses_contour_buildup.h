@@ -32,17 +32,23 @@
 //    so the fixed-probe caps are also what those rolling probes remove.
 //  - convex and saddle (the part not beyond a cusp) patches are never inside any probe
 //    ball (shown in ses_area.cpp), so they need no clipping.
-// Detected and refused (InputError naming the atoms; never seen on 1CRN (probe 0.01 ..
-// 10 A), 1UBQ, 1AF6 or 1AON (1.4 A); seen in 1 of 26 random 14-atom clusters at 3 and 8 A,
-// where bypassing it gave a volume 2.4 % off the grid integration: tests/exact/ses_area_test.cpp):
-//  - a fixed-probe ball that reaches the non-cusp part of a polygon edge (impossible by the
-//    argument above; a consistency check at 7 points per edge);
 //  - a probe rolling along an arc that does NOT end at this probe, or rolling freely on an
-//    SAS sphere (its radial projection exposed), entering the polygon outside the fixed-
-//    probe caps: the boundary would be a torus-sphere or sphere-sphere curve of a moving
-//    probe, not handled. Tested at 25 sample points per fan triangle of the polygon
-//    (barycentric grid, step 1/6, outside the fixed caps): an intrusion smaller than the
-//    sample spacing can be missed (then the area is wrong by less than that intrusion).
+//    SAS sphere, that enters the polygon outside the fixed-probe caps: the boundary is a
+//    sphere-torus curve (or a circle) of a moving probe; such patches get the arcs and
+//    faces within reach (SesConcave::clip_arcs, clip_faces) and are integrated
+//    (cpu_ref/exact/ses_concave_clip.h). Detection: probe positions sampled along each arc
+//    within 2 p (32 per arc, each one's clip cap tested exactly against the polygon) and
+//    91 points per fan triangle of the polygon against every arc and face; an intrusion
+//    thinner than both samplings is missed. No real clip was met in 60,000 random 14-atom
+//    clusters (probes 1 - 8 A) nor on 1CRN, 1UBQ, 1TII, 1AF6 with hydrogens (probes 1.4,
+//    2.0 A): the detection, conservative, flagged 7 patches of the clusters and 3 of 1AF6,
+//    whose integrals equal their closed forms. The configurations once refused as such
+//    were a phantom saddle of a buried atom, a bug of the union of caps (cap_region.cpp:
+//    two caps larger than hemispheres read as disjoint), fixed. The integration is tested
+//    with an artificial probe path (tests/exact/ses_stress_test.cpp).
+// Detected and refused (InputError naming the atoms): a fixed-probe ball that reaches the
+// non-cusp part of a polygon edge (impossible by the argument above; a consistency check at
+// 7 points per edge).
 // Precision: fixed probes closer than ~1e-6 A (nearly cocircular atoms) get a cap axis
 // from the difference of two absolute positions; the area error is then about
 // p^2 * 1e-16 * |coordinates| / distance, negligible unless both are extreme.
@@ -68,6 +74,11 @@ struct SesConcave {
   Vec3d center;                  // probe center
   std::vector<uint32_t> atoms;   // touching atoms, counterclockwise seen from outside the probe sphere
   std::vector<uint32_t> overlaps;  // indices (into SesPatches::concave) of fixed probes closer than 2 p
+  // Clipped by moving probes (cpu_ref/exact/ses_concave_clip.h): the arcs (saddle index, arc
+  // index) and faces (atoms) within reach; both empty for a regular patch.
+  std::vector<std::pair<uint32_t, uint32_t>> clip_arcs;
+  std::vector<uint32_t> clip_faces;
+  bool clipped() const { return !clip_arcs.empty() || !clip_faces.empty(); }
 };
 
 struct SesPatches {
@@ -92,8 +103,8 @@ struct SesPatches {
 };
 
 // Throws InputError naming the index for a non-finite center or radius, a radius <= 0, a
-// probe radius < 0 or non-finite, or arrays of different sizes; and for the unhandled
-// singular cases listed above (naming the atoms).
+// probe radius < 0 or non-finite, or arrays of different sizes; and for the impossible
+// case listed above (naming the atoms).
 SesPatches ses_contour_buildup(const std::vector<Vec3d>& centers, const std::vector<double>& radii, double probe_A);
 
 }  // namespace ocular

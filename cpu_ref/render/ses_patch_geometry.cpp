@@ -91,6 +91,11 @@ SesPatchGeometry::SesPatchGeometry(const SesSurfacePrim& surface, const Vec3d& s
         concave_dirs_.push_back(normalize(da));
       }
       concave_begin_.push_back(uint32_t(concave_edges_.size()));
+      concave_clip_.push_back(UINT32_MAX);
+      if (cc.clipped()) {
+        concave_clip_.back() = uint32_t(clip_.size());
+        clip_.emplace_back(ConcaveClipView{centers_, sas_, patches_}, cc);
+      }
     }
   }
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -199,6 +204,7 @@ bool SesPatchGeometry::on_concave(uint32_t ci, const Vec3d& x) const {
   const double p2 = patches_.probe_A * patches_.probe_A;
   for (uint32_t o : cc.overlaps)
     if (length2(x - patches_.concave[o].center) < p2 * (1 - 1e-12)) return false;
+  if (concave_clip_[ci] != UINT32_MAX && clip_[concave_clip_[ci]].clips(v)) return false;
   return true;
 }
 

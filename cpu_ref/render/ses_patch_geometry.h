@@ -16,7 +16,8 @@
 //  - concave patch of a fixed probe: both ray-sphere roots of the probe sphere, nearest
 //    first; a root counts inside the geodesic polygon of the contact directions and
 //    outside the balls of the overlapping fixed probes (the singularity rule of
-//    ses_area.h).
+//    ses_area.h) and, for a patch that moving probes clip, farther than p from every arc
+//    and face listed for it (cpu_ref/exact/ses_concave_clip.h: the same rule as its area).
 // Normals are exact: from the atom center (convex), toward the rolling probe's center
 // (saddle), toward the fixed probe (concave) -- outward from the molecule. Colors and
 // atom ids follow common/scene/ses_surface.h. Everything in the scene's local frame (world
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "common/base/color.h"
+#include "cpu_ref/exact/ses_concave_clip.h"
 #include "cpu_ref/exact/ses_contour_buildup.h"
 #include "common/scene/ses_surface.h"
 #include "common/base/vec3.h"
@@ -76,6 +78,8 @@ class SesPatchGeometry {
   std::vector<uint32_t> concave_begin_;         // per concave patch: its edges / contacts
   std::vector<EdgePlane> concave_edges_;
   std::vector<Vec3d> concave_dirs_;             // unit contact directions, same order
+  std::vector<uint32_t> concave_clip_;          // per concave patch: index into clip_, or UINT32_MAX
+  std::vector<ConcaveClipFeatures> clip_;       // the patches that moving probes clip
   SesPatchCounts counts_;
   double build_seconds_ = 0;
 };

@@ -16,9 +16,11 @@
 #include "cpu_ref/exact/ses_area.h"
 #include "cpu_ref/exact/sphere_union_area.h"
 #include "common/chem/structure_io.h"
+#include "tests/exact/brute_ses.h"
 #include "tests/support/test_paths.h"
 
 using namespace ocular;
+using ocular::test::BruteSes;
 
 namespace {
 
@@ -81,91 +83,6 @@ TwoAtoms two_atoms_closed_form(double r1, double r2, double d, double p) {
   }
   return {convex + saddle, vol, saddle};
 }
-
-// ---- independent volume integration ----
-//
-// x is in the SES body iff the open ball B(x, p) holds no accessible probe center, i.e.
-// iff x lies inside the union U of the SAS balls and its distance to the exposed SAS
-// surface is >= p. The nearest exposed point is one of: the radial projection onto an SAS
-// sphere (if not inside another SAS ball), the nearest point of an SAS circle (if not
-// inside a third SAS ball), or a point where three SAS spheres meet.
-struct BruteSes {
-  std::vector<Vec3d> c;
-  std::vector<double> R;
-  double p;
-  std::vector<Vec3d> triple;
-  bool inside_other(const Vec3d& y, size_t a, size_t b) const {
-    for (size_t k = 0; k < c.size(); ++k)
-      if (k != a && k != b && length(y - c[k]) < R[k] * (1 - 1e-12)) return true;
-    return false;
-  }
-  BruteSes(const std::vector<Vec3d>& cc, const std::vector<double>& r, double pp) : c(cc), p(pp) {
-    for (double x : r) R.push_back(x + p);
-    // Triple points by solving the three sphere equations.
-    for (size_t i = 0; i < c.size(); ++i)
-      for (size_t j = i + 1; j < c.size(); ++j)
-        for (size_t k = j + 1; k < c.size(); ++k) {
-          Vec3d ex = normalize(c[j] - c[i]);
-          double ii = dot(ex, c[k] - c[i]);
-          Vec3d ey = normalize(c[k] - c[i] - ex * ii);
-          Vec3d ez = cross(ex, ey);
-          double dd = length(c[j] - c[i]), jj = dot(ey, c[k] - c[i]);
-          double x = (R[i] * R[i] - R[j] * R[j] + dd * dd) / (2 * dd);
-          double y = (R[i] * R[i] - R[k] * R[k] + ii * ii + jj * jj) / (2 * jj) - ii / jj * x;
-          double z2 = R[i] * R[i] - x * x - y * y;
-          if (z2 < 0) continue;
-          for (int s = -1; s <= 1; s += 2) {
-            Vec3d q = c[i] + ex * x + ey * y + ez * (s * std::sqrt(z2));
-            bool ok = true;
-            for (size_t l = 0; l < c.size(); ++l)
-              if (l != i && l != j && l != k && length(q - c[l]) < R[l]) ok = false;
-            if (ok) triple.push_back(q);
-          }
-        }
-  }
-  bool in_body(const Vec3d& x) const {
-    bool in_union = false;
-    for (size_t i = 0; i < c.size(); ++i) in_union = in_union || length(x - c[i]) < R[i];
-    if (!in_union) return false;
-    double best = HUGE_VAL;
-    for (size_t i = 0; i < c.size(); ++i) {
-      Vec3d v = x - c[i];
-      double l = length(v);
-      if (l == 0) continue;
-      Vec3d y = c[i] + v * (R[i] / l);
-      if (!inside_other(y, i, i)) best = std::min(best, length(y - x));
-    }
-    for (size_t i = 0; i < c.size(); ++i)
-      for (size_t j = i + 1; j < c.size(); ++j) {
-        double d = length(c[j] - c[i]);
-        if (d >= R[i] + R[j] || d <= std::fabs(R[i] - R[j])) continue;
-        Vec3d n = (c[j] - c[i]) / d;
-        double xq = (R[i] * R[i] + d * d - R[j] * R[j]) / (2 * d);
-        Vec3d m = c[i] + n * xq;
-        double rho = std::sqrt(R[i] * R[i] - xq * xq);
-        Vec3d w = x - m - n * dot(x - m, n);
-        double lw = length(w);
-        if (lw == 0) { best = std::min(best, std::hypot(dot(x - m, n), rho)); continue; }
-        Vec3d y = m + w * (rho / lw);
-        if (!inside_other(y, i, j)) best = std::min(best, length(y - x));
-      }
-    for (const Vec3d& q : triple) best = std::min(best, length(q - x));
-    return best >= p;
-  }
-  // Midpoint rule on an n^3 grid over the bounding box of the vdW spheres.
-  double volume(int n) const {
-    Bounds3d b;
-    for (size_t i = 0; i < c.size(); ++i) b.add_sphere(c[i], R[i] - p);
-    Vec3d e = b.extent();
-    Vec3d h = e / double(n);
-    size_t count = 0;
-    for (int ix = 0; ix < n; ++ix)
-      for (int iy = 0; iy < n; ++iy)
-        for (int iz = 0; iz < n; ++iz)
-          count += in_body(b.lo + Vec3d{(ix + 0.5) * h.x, (iy + 0.5) * h.y, (iz + 0.5) * h.z});
-    return double(count) * h.x * h.y * h.z;
-  }
-};
 
 std::vector<Vec3d> equilateral(double L) {
   double c = L / std::sqrt(3.0);
@@ -512,36 +429,6 @@ TEST(SesArea, CrambinProbeSweep) {
     prev_area = s.total_A2;
     prev_vol = s.volume_A3;
   }
-}
-
-TEST(SesArea, UnhandledSingularityIsRefused) {
-  // A random cluster where, for p = 3, the probe rolling over atoms 8 and 12 enters the
-  // concave patch of the probe touching atoms 1, 2, 12 outside every fixed-probe cap: the
-  // clipped boundary would be a torus-sphere curve (no closed form). With the check
-  // bypassed the volume came out 2.4 % above the grid integration, so this must throw;
-  // with p = 1.4 the same atoms are regular and agree with the grid.
-  const std::pair<Vec3d, double> atoms[] = {
-      {{0.420321, 3.621475, 3.875581}, 1.2011},   {{0.272887, -1.685262, 0.617253}, 1.4130},
-      {{2.231103, 3.136511, -3.394545}, 1.8605},  {{-3.796025, 0.721850, 0.274026}, 1.6650},
-      {{2.197734, 3.823295, 0.892796}, 1.9570},   {{-0.536828, 2.334611, -0.347980}, 1.8613},
-      {{-0.466513, -0.063872, 1.852076}, 1.8611}, {{-3.431878, -2.202810, 1.437594}, 1.7701},
-      {{1.230355, 2.715707, -2.877117}, 1.2122},  {{-1.315534, 2.378067, 2.900251}, 1.5230},
-      {{2.913243, -3.475573, 3.001977}, 1.3678},  {{-3.925684, -0.476406, 0.937824}, 1.6358},
-      {{-0.668129, 1.837224, -2.895422}, 1.9148}, {{-2.103925, -3.510650, 1.551760}, 1.6908},
-  };
-  std::vector<Vec3d> c;
-  std::vector<double> r;
-  for (const auto& a : atoms) { c.push_back(a.first); r.push_back(a.second); }
-  try {
-    ses_area(c, r, 3.0);
-    ADD_FAILURE() << "no InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("singular SES not handled"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("atoms 1, 2, 12"), std::string::npos) << e.what();
-  }
-  SesArea ok = ses_area(c, r, 1.4);
-  BruteSes b(c, r, 1.4);
-  EXPECT_NEAR(ok.volume_A3, b.volume(80), 3e-3 * ok.volume_A3);
 }
 
 TEST(SesArea, RejectsBadInput) {

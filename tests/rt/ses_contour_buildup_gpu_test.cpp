@@ -364,8 +364,9 @@ TEST(SesContourBuildupGpu, ThreeAtomsSymmetricTwoProbes) {
 
 TEST(SesContourBuildupGpu, RandomCluster30) {
   REQUIRE_CL();
+  // Seeds 1 - 3, none skipped: the reference refuses no arrangement (issue 12).
   int tested = 0;
-  for (unsigned seed = 1; seed < 20 && tested < 3; ++seed) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> pos(0, 9), rad(1.2, 2.0);
     std::vector<Vec3d> c;
@@ -375,11 +376,6 @@ TEST(SesContourBuildupGpu, RandomCluster30) {
       r.push_back(rad(rng));
     }
     SesSurfacePrim s = make_surface(c, r, 1.4);
-    try {
-      ses_contour_buildup(c, r, 1.4);
-    } catch (const InputError&) {
-      continue;  // a singular arrangement the reference refuses
-    }
     compare_with_reference(s, Vec3d{4.5, 4.5, 4.5}, "random 30, seed " + std::to_string(seed));
     ++tested;
   }
@@ -390,7 +386,7 @@ TEST(SesContourBuildupGpu, RandomCluster30) {
 TEST(SesContourBuildupGpu, RandomClusterLargeProbe) {
   REQUIRE_CL();
   int tested = 0;
-  for (unsigned seed = 100; seed < 130 && tested < 3; ++seed) {
+  for (unsigned seed = 100; seed < 103; ++seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> pos(0, 12), rad(1.0, 2.0);
     std::vector<Vec3d> c;
@@ -400,12 +396,7 @@ TEST(SesContourBuildupGpu, RandomClusterLargeProbe) {
       r.push_back(rad(rng));
     }
     SesSurfacePrim s = make_surface(c, r, 3.0);
-    SesPatches ref;
-    try {
-      ref = ses_contour_buildup(c, r, 3.0);
-    } catch (const InputError&) {
-      continue;
-    }
+    const SesPatches ref = ses_contour_buildup(c, r, 3.0);
     compare_with_reference(s, Vec3d{6, 6, 6}, "random 30, p 3, seed " + std::to_string(seed));
     EXPECT_GT(ref.spindle_saddles, 0u);
     ++tested;

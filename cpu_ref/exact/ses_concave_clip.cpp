@@ -1,0 +1,481 @@
+#include "cpu_ref/exact/ses_concave_clip.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "cpu_ref/exact/cap_region.h"
+#include "common/base/error.h"
+#include "common/base/math.h"
+
+namespace ocular {
+
+namespace {
+
+constexpr double kTwoPi = 2 * kPi;
+
+double wrap_2pi(double t) {
+  t = std::fmod(t, kTwoPi);
+  return t < 0 ? t + kTwoPi : t;
+}
+
+// The polygon of a concave patch on its unit sphere: contact directions and inward edge
+// normals (the inside is dot(u, m_k) >= 0 for every edge k).
+struct Polygon {
+  std::vector<Vec3d> d, m;
+};
+
+Polygon polygon_of(const ConcaveClipView& v, const SesConcave& c) {
+  Polygon poly;
+  const size_t n = c.atoms.size();
+  for (uint32_t a : c.atoms) poly.d.push_back(normalize(v.centers[a] - c.center));
+  for (size_t k = 0; k < n; ++k) poly.m.push_back(normalize(cross(poly.d[k], poly.d[(k + 1) % n])));
+  return poly;
+}
+
+// Angular distance from unit vector a to the polygon (0 inside).
+double angle_to_polygon(const Polygon& poly, const Vec3d& a) {
+  bool inside = true;
+  for (const Vec3d& m : poly.m) inside = inside && dot(a, m) >= 0;
+  if (inside) return 0;
+  double best = kPi;
+  const size_t n = poly.d.size();
+  for (size_t k = 0; k < n; ++k) {
+    const Vec3d &d0 = poly.d[k], &d1 = poly.d[(k + 1) % n], &m = poly.m[k];
+    Vec3d f = a - m * dot(a, m);  // nearest point of the edge's great circle
+    double lf = length(f);
+    double ang = kPi;
+    if (lf > 0) {
+      f = f / lf;
+      // On the edge iff between d0 and d1 (both cross products along m).
+      if (dot(cross(d0, f), m) >= 0 && dot(cross(f, d1), m) >= 0) ang = std::acos(std::clamp(dot(a, f), -1.0, 1.0));
+    }
+    ang = std::min({ang, std::acos(std::clamp(dot(a, d0), -1.0, 1.0)), std::acos(std::clamp(dot(a, d1), -1.0, 1.0))});
+    best = std::min(best, ang);
+  }
+  return best;
+}
+
+// Area, moment (in the local frame e1, e2, z) accumulated along meridians.
+using Quad = std::array<double, 4>;
+
+Quad add(const Quad& a, const Quad& b, double s = 1) {
+  return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2], a[3] + s * b[3]};
+}
+
+struct MeridianIntegrator {
+  const ConcaveClipFeatures& features;
+  const Polygon& poly;
+  Vec3d z, e1, e2;
+  double p = 0, threshold = 0;
+  size_t evaluations = 0;
+  std::string atoms_text;
+  static constexpr size_t kBudget = 20000000;
+
+  // > 0 where the point is kept by the vertex caps but clipped by an arc or a face.
+  double h(const Vec3d& e, double theta) {
+    if (++evaluations > kBudget)
+      throw InputError("ses: the clipped concave patch of the probe touching atoms " + atoms_text +
+                       " did not converge in " + std::to_string(kBudget) + " evaluations");
+    const Vec3d x = (z * std::cos(theta) + e * std::sin(theta)) * p;
+    return std::min(features.vertex_distance(x) - threshold, threshold - features.moving_distance(x));
+  }
+
+  // Integral of sin(theta) (1, u) over the part of the meridian at azimuth phi that the
+  // vertex caps keep and an arc or a face clips.
+  Quad operator()(double phi) {
+    const double cp = std::cos(phi), sp = std::sin(phi);
+    const Vec3d e = e1 * cp + e2 * sp;
+    double tmax = kPi;
+    for (const Vec3d& m : poly.m) tmax = std::min(tmax, std::atan2(dot(m, z), -dot(m, e)));
+    Quad out{0, 0, 0, 0};
+    auto keep = [&](double a, double b) {
+      if (!(b > a)) return;
+      const double area = std::cos(a) - std::cos(b);
+      const double ie = 0.5 * (b - a) - 0.25 * (std::sin(2 * b) - std::sin(2 * a));  // sin^2
+      const double iz = 0.5 * (std::sin(b) * std::sin(b) - std::sin(a) * std::sin(a));  // sin cos
+      out = add(out, Quad{area, ie * cp, ie * sp, iz});
+    };
+    // Crossings of h = 0 on [0, tmax]: a coarse grid, then Lipschitz subdivision
+    // (|dh/dtheta| <= p, so [a, b] holds no zero if |h(a)| + |h(b)| >= p (b - a)), down to
+    // kMinWidth; a sign change is refined to 1e-14 rad.
+    crossings.clear();
+    constexpr int kGrid = 16;
+    double ta = 0, ha = h(e, 0);
+    const bool kept0 = ha >= 0;
+    for (int g = 1; g <= kGrid; ++g) {
+      const double tb = tmax * g / kGrid, hb = h(e, tb);
+      isolate(e, ta, ha, tb, hb, 0);
+      ta = tb;
+      ha = hb;
+    }
+    bool kept = kept0;
+    double from = 0;
+    for (double tc : crossings) {
+      if (kept) keep(from, tc);
+      from = tc;
+      kept = !kept;
+    }
+    if (kept) keep(from, tmax);
+    return out;
+  }
+
+  std::vector<double> crossings;
+  static constexpr double kMinWidth = 1e-7;
+
+  // Regula falsi with the Illinois modification on a sign change; bisection steps keep it
+  // bracketed when it stalls.
+  double refine(const Vec3d& e, double a, double ha, double b, double hb) {
+    int side = 0;
+    for (int it = 0; it < 100 && b - a > 1e-14; ++it) {
+      double m = (std::isfinite(ha) && std::isfinite(hb)) ? (a * hb - b * ha) / (hb - ha) : 0.5 * (a + b);
+      if (!(m > a && m < b) || it % 8 == 7) m = 0.5 * (a + b);
+      const double hm = h(e, m);
+      if ((hm >= 0) == (ha >= 0)) {
+        a = m;
+        ha = hm;
+        if (side == -1) hb *= 0.5;
+        side = -1;
+      } else {
+        b = m;
+        hb = hm;
+        if (side == 1) ha *= 0.5;
+        side = 1;
+      }
+      if (hm == 0) return m;
+    }
+    return 0.5 * (a + b);
+  }
+
+  void isolate(const Vec3d& e, double a, double ha, double b, double hb, int depth) {
+    if ((ha >= 0) == (hb >= 0)) {
+      // No crossing, or an even number: none if the Lipschitz bound excludes a zero (also
+      // where no feature applies, h = +inf); a pair thinner than kMinWidth is not resolved.
+      if (std::fabs(ha) + std::fabs(hb) >= p * (b - a) || b - a < kMinWidth || depth >= 60) return;
+    } else if (b - a < 1e-3 || depth >= 100) {
+      crossings.push_back(refine(e, a, ha, b, hb));
+      return;
+    }
+    const double m = 0.5 * (a + b), hm = h(e, m);
+    isolate(e, a, ha, m, hm, depth + 1);
+    isolate(e, m, hm, b, hb, depth + 1);
+  }
+};
+
+// Adaptive Simpson on [a, b] for the 4-vector, error control on all components.
+template <class F>
+Quad simpson(F& f, double a, double b, const Quad& fa, const Quad& fm, const Quad& fb, const Quad& whole, double tol,
+             int depth) {
+  // tol is per unit of azimuth: halving the interval halves the allowed error.
+  const double m = 0.5 * (a + b), lm = 0.5 * (a + m), rm = 0.5 * (m + b);
+  const Quad flm = f(lm), frm = f(rm);
+  const double h = (b - a) / 12;
+  Quad left, right;
+  for (int k = 0; k < 4; ++k) {
+    left[k] = h * (fa[k] + 4 * flm[k] + fm[k]);
+    right[k] = h * (fm[k] + 4 * frm[k] + fb[k]);
+  }
+  double err = 0;
+  for (int k = 0; k < 4; ++k) err = std::max(err, std::fabs(left[k] + right[k] - whole[k]));
+  if (depth <= 0 || err <= 15 * tol * (b - a)) {
+    Quad s = add(left, right);
+    for (int k = 0; k < 4; ++k) s[k] += (left[k] + right[k] - whole[k]) / 15;
+    return s;
+  }
+  return add(simpson(f, a, m, fa, flm, fm, left, tol, depth - 1),
+             simpson(f, m, b, fm, frm, fb, right, tol, depth - 1));
+}
+
+}  // namespace
+
+ConcaveClipFeatures::ConcaveClipFeatures(const ConcaveClipView& v, const SesConcave& c)
+    : p_(v.patches.probe_A), threshold_(v.patches.probe_A * (1 - kConcaveClipTolerance)) {
+  const Vec3d q = c.center;
+  for (uint32_t o : c.overlaps) vertices_.push_back(v.patches.concave[o].center - q);
+  for (const auto& [s, k] : c.clip_arcs) add_arc(v, q, s, k);
+  for (uint32_t a : c.clip_faces) add_face(v, q, a);
+}
+
+void ConcaveClipFeatures::add_arc(const ConcaveClipView& v, const Vec3d& q, uint32_t saddle, uint32_t arc) {
+  const SesSaddle& s = v.patches.saddles[saddle];
+  arcs_.push_back({s.ring_center - q, s.axis, s.e1, s.e2, s.ring_radius, s.arcs[arc].first, s.arcs[arc].second});
+}
+
+void ConcaveClipFeatures::add_face(const ConcaveClipView& v, const Vec3d& q, uint32_t a) {
+  const SesPatches& P = v.patches;
+  Face f{v.centers[a] - q, v.sas_radii[a], uint32_t(cutting_.size()), 0};
+  for (uint32_t k = P.cutting_begin[a]; k < P.cutting_begin[a + 1]; ++k) {
+    const uint32_t b = P.cutting[k];
+    cutting_.push_back({v.centers[b] - q, v.sas_radii[b] * v.sas_radii[b]});
+  }
+  f.cut_end = uint32_t(cutting_.size());
+  faces_.push_back(f);
+}
+
+// Distance to the probe path of one exposed ring arc; HUGE_VAL where the nearest point of
+// the ring lies outside the arc (then an end, a vertex, is nearer).
+double ConcaveClipFeatures::arc_distance(const Arc& a, const Vec3d& x) const {
+  const Vec3d rel = x - a.center;
+  const double z = dot(rel, a.axis);
+  const Vec3d pr = rel - a.axis * z;
+  const double sr = length(pr);
+  if (!(sr > 0)) return std::hypot(z, a.rho);  // on the axis: every ring point is nearest
+  const double psi = wrap_2pi(std::atan2(dot(pr, a.e2), dot(pr, a.e1)));
+  if (wrap_2pi(psi - a.t1) > a.t2 - a.t1) return HUGE_VAL;
+  return std::hypot(z, sr - a.rho);
+}
+
+// Distance to the exposed face of an SAS sphere; HUGE_VAL where the radial projection is
+// covered by a cutting SAS ball (a point on a circle counts as exposed: there the arc
+// gives the same distance).
+double ConcaveClipFeatures::face_distance(const Face& f, const Vec3d& x) const {
+  const Vec3d dx = x - f.center;
+  const double l = length(dx);
+  if (!(l > 0)) return f.R;
+  const Vec3d y = f.center + dx * (f.R / l);
+  for (uint32_t k = f.cut_begin; k < f.cut_end; ++k)
+    if (length2(y - cutting_[k].first) < cutting_[k].second) return HUGE_VAL;
+  return std::fabs(l - f.R);
+}
+
+double ConcaveClipFeatures::vertex_distance(const Vec3d& x) const {
+  double best = HUGE_VAL;
+  for (const Vec3d& o : vertices_) best = std::min(best, length(x - o));
+  return best;
+}
+
+double ConcaveClipFeatures::moving_distance(const Vec3d& x) const {
+  double best = HUGE_VAL;
+  for (const Arc& a : arcs_) best = std::min(best, arc_distance(a, x));
+  for (const Face& f : faces_) best = std::min(best, face_distance(f, x));
+  return best;
+}
+
+std::vector<std::pair<Vec3d, double>> ConcaveClipFeatures::moving_support() const {
+  std::vector<std::pair<Vec3d, double>> caps;
+  const double p = p_;
+  // A ball of radius b about y (|y| = D from q) meets the sphere |x| = p in the cap about
+  // y / D of cosine (D^2 + p^2 - b^2) / (2 p D).
+  auto add_ball = [&](const Vec3d& y, double b) {
+    const double D = length(y);
+    if (!(D < p + b)) return;
+    if (!(D > 0) || D + p <= b) { caps.push_back({Vec3d{0, 0, 1}, kPi}); return; }
+    const double cs = (D * D + p * p - b * b) / (2 * p * D);
+    caps.push_back({y / D, std::acos(std::clamp(cs, -1.0, 1.0))});
+  };
+  for (const Face& f : faces_) add_ball(f.center, f.R + p);  // |x - c| < R + p
+  for (const Arc& a : arcs_) {
+    // Samples dt apart: every probe position lies within rho dt / 2 of one of them.
+    const double len = a.t2 - a.t1;
+    const int n = std::max(1, int(std::ceil(len * a.rho / (0.1 * p))));
+    const double dt = len / n;
+    for (int k = 0; k <= n; ++k) {
+      const double t = a.t1 + dt * k;
+      add_ball(a.center + (a.e1 * std::cos(t) + a.e2 * std::sin(t)) * a.rho, p + 0.5 * a.rho * dt);
+    }
+  }
+  return caps;
+}
+
+ConcaveIntegral clipped_concave_integral(const ConcaveClipView& v, const SesConcave& c) {
+  const Polygon poly = polygon_of(v, c);
+  const double p = v.patches.probe_A;
+  // The polygon minus the vertex caps, exactly (as ses_area.cpp does for a regular patch).
+  std::vector<SphereCap> caps;
+  for (const Vec3d& m : poly.m) caps.push_back({-m, 0.0});
+  for (uint32_t o : c.overlaps) {
+    const Vec3d D = v.patches.concave[o].center - c.center;
+    const double d = length(D);
+    caps.push_back({D / d, d / (2 * p)});
+  }
+  const CapRegion closed = exposed_region(caps);
+  Vec3d zs{0, 0, 0};
+  for (const Vec3d& d : poly.d) zs += d;
+  const ConcaveClipFeatures features(v, c);
+  MeridianIntegrator f{features, poly, normalize(zs), {}, {}, p, p * (1 - kConcaveClipTolerance), 0, {}, {}};
+  for (size_t k = 0; k < c.atoms.size(); ++k) f.atoms_text += (k ? ", " : "") + std::to_string(c.atoms[k]);
+  f.e1 = cap_frame_e1(f.z);
+  f.e2 = cross(f.z, f.e1);
+  // The azimuths the clip can reach: the union of the support caps' azimuth ranges.
+  std::vector<std::pair<double, double>> ranges;
+  bool full = false;
+  for (const auto& [axis, rad] : features.moving_support()) {
+    const double th = std::acos(std::clamp(dot(axis, f.z), -1.0, 1.0));
+    if (th <= rad || th >= kPi - rad) { full = true; break; }
+    const double half = std::asin(std::min(1.0, std::sin(rad) / std::sin(th)));
+    const double mid = std::atan2(dot(axis, f.e2), dot(axis, f.e1));
+    double lo = wrap_2pi(mid - half);
+    double hi = lo + 2 * half;
+    if (hi > kTwoPi) { ranges.push_back({0, hi - kTwoPi}); hi = kTwoPi; }
+    ranges.push_back({lo, hi});
+  }
+  if (full) ranges.assign(1, {0, kTwoPi});
+  std::sort(ranges.begin(), ranges.end());
+  std::vector<std::pair<double, double>> merged;
+  for (const auto& r : ranges)
+    if (!merged.empty() && r.first <= merged.back().second) merged.back().second = std::max(merged.back().second, r.second);
+    else merged.push_back(r);
+  // The vertices' azimuths split the ranges: the meridian's end moves to another edge there.
+  std::vector<double> cuts;
+  for (const Vec3d& d : poly.d) cuts.push_back(wrap_2pi(std::atan2(dot(d, f.e2), dot(d, f.e1))));
+  constexpr double kTol = 1e-11;  // of the unit sphere's area, per patch
+  Quad removed{0, 0, 0, 0};
+  for (const auto& [lo, hi] : merged) {
+    std::vector<double> pts{lo, hi};
+    for (double t : cuts)
+      if (t > lo && t < hi) pts.push_back(t);
+    std::sort(pts.begin(), pts.end());
+    for (size_t k = 0; k + 1 < pts.size(); ++k) {
+      // Eight pieces first, so that a clip between the samples of one Simpson step is seen.
+      constexpr int kPieces = 8;
+      const double a = pts[k], b = pts[k + 1];
+      if (!(b > a)) continue;
+      for (int j = 0; j < kPieces; ++j) {
+        const double pa = a + (b - a) * j / kPieces, pb = a + (b - a) * (j + 1) / kPieces;
+        const Quad fa = f(pa), fb = f(pb), fm = f(0.5 * (pa + pb));
+        Quad whole;
+        for (int q = 0; q < 4; ++q) whole[q] = (pb - pa) / 6 * (fa[q] + 4 * fm[q] + fb[q]);
+        removed = add(removed, simpson(f, pa, pb, fa, fm, fb, whole, kTol / kTwoPi, 30));
+      }
+    }
+  }
+  ConcaveIntegral out;
+  out.unit_area = std::max(0.0, closed.area - removed[0]);
+  out.unit_moment = closed.moment - (f.e1 * removed[1] + f.e2 * removed[2] + f.z * removed[3]);
+  out.evaluations = f.evaluations;
+  return out;
+}
+
+void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& near_saddles,
+                        const std::vector<uint32_t>& near_atoms, SesConcave& c) {
+  const SesPatches& P = v.patches;
+  const double p = P.probe_A;
+  const Vec3d q = c.center;
+  const Polygon poly = polygon_of(v, c);
+  const size_t m = poly.d.size();
+  auto own = [&](uint32_t a) { return std::find(c.atoms.begin(), c.atoms.end(), a) != c.atoms.end(); };
+  // Vertex caps on the unit sphere of q: axis, cosine of the angular radius.
+  std::vector<SphereCap> vcaps;
+  for (uint32_t o : c.overlaps) {
+    const Vec3d D = P.concave[o].center - q;
+    const double d = length(D);
+    vcaps.push_back({D / d, d / (2 * p)});
+  }
+
+  // Candidate arcs: rings within 2 p of q whose arc meets that window, except the arcs of
+  // this probe's own rings that end at q.
+  std::vector<std::pair<uint32_t, uint32_t>> arcs;
+  std::vector<std::pair<double, double>> windows;  // azimuth windows of the candidate arcs
+  std::vector<size_t> window_arc;                  // the candidate arc of each window
+  for (uint32_t si : near_saddles) {
+    const SesSaddle& s = P.saddles[si];
+    const Vec3d qr = q - s.ring_center;
+    const double zq = dot(qr, s.axis);
+    const double sq = std::sqrt(std::max(0.0, length2(qr) - zq * zq));
+    if (zq * zq + (sq - s.ring_radius) * (sq - s.ring_radius) >= 4 * p * p) continue;
+    const double tq = wrap_2pi(std::atan2(dot(qr, s.e2), dot(qr, s.e1)));
+    const double K = sq > 0 ? (zq * zq + sq * sq + s.ring_radius * s.ring_radius - 4 * p * p) / (2 * sq * s.ring_radius)
+                            : -2.0;
+    const double omega = K <= -1 ? kPi : std::acos(std::min(1.0, K));
+    const bool own_ring = own(s.i) && own(s.j);
+    for (uint32_t k = 0; k < s.arcs.size(); ++k) {
+      const auto& arc = s.arcs[k];
+      if (own_ring) {
+        const double e1 = std::fabs(std::remainder(arc.first - tq, kTwoPi));
+        const double e2 = std::fabs(std::remainder(arc.second - tq, kTwoPi));
+        if (std::min(e1, e2) < 1e-7) continue;  // ends here: its far end's cap covers it
+      }
+      // The parts of the arc inside the window (tq - omega, tq + omega): up to two.
+      const double len = arc.second - arc.first;
+      size_t before = windows.size();
+      if (omega >= kPi) {
+        windows.push_back({arc.first, arc.second});
+      } else {
+        const double off = wrap_2pi(arc.first - (tq - omega));  // arc start from the window start
+        if (off < 2 * omega) windows.push_back({arc.first, arc.first + std::min(len, 2 * omega - off)});
+        const double back = kTwoPi - off;  // window start from the arc start
+        if (back < len) windows.push_back({arc.first + back, arc.first + std::min(len, back + 2 * omega)});
+      }
+      if (windows.size() > before) arcs.push_back({si, k});
+      while (window_arc.size() < windows.size()) window_arc.push_back(arcs.size() - 1);
+    }
+  }
+  // Candidate faces: atoms (not this probe's) whose exposed face comes within 2 p of q:
+  // the radial projection of q is exposed, or one of the candidate arcs bounds the face.
+  std::vector<uint32_t> faces;
+  ConcaveClipFeatures cand, own_faces;
+  cand.p_ = own_faces.p_ = p;
+  for (const auto& [si, k] : arcs) cand.add_arc(v, q, si, k);
+  for (uint32_t a : near_atoms) {
+    if (P.buried[a] || own(a) || !(length(v.centers[a] - q) < v.sas_radii[a] + 2 * p)) continue;
+    bool near = false;
+    for (const auto& [si, k] : arcs) near = near || P.saddles[si].i == a || P.saddles[si].j == a;
+    if (!near) {
+      ConcaveClipFeatures one;
+      one.add_face(v, q, a);
+      near = one.face_distance(one.faces_[0], Vec3d{0, 0, 0}) < 2 * p;
+    }
+    if (near) {
+      faces.push_back(a);
+      cand.add_face(v, q, a);
+    }
+  }
+  for (uint32_t a : c.atoms) own_faces.add_face(v, q, a);
+  bool clipped = false;
+  // (1) Probe positions sampled along each candidate arc: the clip cap of each, against
+  // the polygon (exactly) and the vertex caps.
+  std::vector<SphereCap> region;
+  for (size_t wi = 0; wi < windows.size() && !clipped; ++wi) {
+    const SesSaddle& s = P.saddles[arcs[window_arc[wi]].first];
+    const auto [lo, hi] = windows[wi];
+    constexpr int kSamples = 32;
+    for (int j = 0; j <= kSamples && !clipped; ++j) {
+      const double psi = lo + (hi - lo) * j / kSamples;
+      const Vec3d y = s.ring_center + (s.e1 * std::cos(psi) + s.e2 * std::sin(psi)) * s.ring_radius;
+      const double dy = length(y - q);
+      if (!(dy < 2 * p) || !(dy > 0)) continue;
+      const Vec3d ax = (y - q) / dy;
+      const double cr = dy / (2 * p), radius = std::acos(std::min(1.0, cr));
+      if (angle_to_polygon(poly, ax) >= radius) continue;
+      bool covered = false;
+      for (const SphereCap& vc : vcaps)
+        covered = covered || std::acos(std::clamp(dot(ax, vc.n), -1.0, 1.0)) + radius <= std::acos(vc.a) + 1e-9;
+      if (covered) continue;
+      // Exact: the area of polygon ∩ clip cap outside every vertex cap.
+      region.clear();
+      for (const Vec3d& mm : poly.m) region.push_back({-mm, 0.0});
+      region.insert(region.end(), vcaps.begin(), vcaps.end());
+      region.push_back({-ax, -cr});
+      clipped = exposed_area(region) > 1e-10;  // above the rounding of coordinates far from the origin
+    }
+  }
+  // (2) A barycentric grid of the polygon outside the vertex caps, against every
+  // candidate arc and face, and against the faces of the touching atoms.
+  std::vector<uint32_t> own_hit;
+  {
+    constexpr int N = 12;
+    for (size_t fan = 1; fan + 1 < m; ++fan)
+      for (int a = 0; a <= N; ++a)
+        for (int b = 0; a + b <= N; ++b) {
+          const int w = N - a - b;
+          if (a == N || b == N || w == N) continue;
+          const Vec3d u = normalize(poly.d[0] * double(a) + poly.d[fan] * double(b) + poly.d[fan + 1] * double(w));
+          bool in_cap = false;
+          for (const SphereCap& vc : vcaps) in_cap = in_cap || dot(u, vc.n) > vc.a;
+          if (in_cap) continue;
+          const Vec3d x = u * p;  // relative to q
+          clipped = clipped || cand.distance(x) < p * (1 - 1e-9);
+          for (size_t k = 0; k < m; ++k)
+            if (own_faces.face_distance(own_faces.faces_[k], x) < p * (1 - 1e-7) &&
+                std::find(own_hit.begin(), own_hit.end(), c.atoms[k]) == own_hit.end())
+              own_hit.push_back(c.atoms[k]);
+        }
+  }
+  if (!clipped && own_hit.empty()) return;
+  c.clip_arcs = std::move(arcs);
+  c.clip_faces = std::move(faces);
+  c.clip_faces.insert(c.clip_faces.end(), own_hit.begin(), own_hit.end());
+}
+
+}  // namespace ocular
