@@ -34,25 +34,21 @@ Polygon polygon_of(const ConcaveClipView& v, const SesConcave& c) {
   return poly;
 }
 
-// Angular distance from unit vector a to the polygon (0 inside).
-double angle_to_polygon(const Polygon& poly, const Vec3d& a) {
+// Cosine of the angular distance from unit vector a to the polygon (1 inside): the
+// largest cosine to its points, without an inverse trigonometric function.
+double cos_to_polygon(const Polygon& poly, const Vec3d& a) {
   bool inside = true;
   for (const Vec3d& m : poly.m) inside = inside && dot(a, m) >= 0;
-  if (inside) return 0;
-  double best = kPi;
+  if (inside) return 1;
+  double best = -1;
   const size_t n = poly.d.size();
   for (size_t k = 0; k < n; ++k) {
     const Vec3d &d0 = poly.d[k], &d1 = poly.d[(k + 1) % n], &m = poly.m[k];
-    Vec3d f = a - m * dot(a, m);  // nearest point of the edge's great circle
-    double lf = length(f);
-    double ang = kPi;
-    if (lf > 0) {
-      f = f / lf;
-      // On the edge iff between d0 and d1 (both cross products along m).
-      if (dot(cross(d0, f), m) >= 0 && dot(cross(f, d1), m) >= 0) ang = std::acos(std::clamp(dot(a, f), -1.0, 1.0));
-    }
-    ang = std::min({ang, std::acos(std::clamp(dot(a, d0), -1.0, 1.0)), std::acos(std::clamp(dot(a, d1), -1.0, 1.0))});
-    best = std::min(best, ang);
+    const Vec3d f = a - m * dot(a, m);  // toward the nearest point of the edge's great circle
+    const double lf = length(f);
+    // On the edge iff between d0 and d1 (both cross products along m); cos = |f| there.
+    if (lf > 0 && dot(cross(d0, f), m) >= 0 && dot(cross(f, d1), m) >= 0) best = std::max(best, lf);
+    best = std::max({best, dot(a, d0), dot(a, d1)});
   }
   return best;
 }
@@ -202,12 +198,19 @@ void ConcaveClipFeatures::add_arc(const ConcaveClipView& v, const Vec3d& q, uint
   arcs_.push_back({s.ring_center - q, s.axis, s.e1, s.e2, s.ring_radius, s.arcs[arc].first, s.arcs[arc].second});
 }
 
-void ConcaveClipFeatures::add_face(const ConcaveClipView& v, const Vec3d& q, uint32_t a) {
+void ConcaveClipFeatures::add_face(const ConcaveClipView& v, const Vec3d& q, uint32_t a,
+                                   const std::vector<uint32_t>* first) {
   const SesPatches& P = v.patches;
   Face f{v.centers[a] - q, v.sas_radii[a], uint32_t(cutting_.size()), 0};
+  auto add = [&](uint32_t b) { cutting_.push_back({v.centers[b] - q, v.sas_radii[b] * v.sas_radii[b]}); };
+  // The balls most likely to cover the projection first (for a touching atom: the other
+  // touching atoms, whose caps hold the polygon's image); the test stops at the first.
+  if (first)
+    for (uint32_t b : *first)
+      if (b != a) add(b);
   for (uint32_t k = P.cutting_begin[a]; k < P.cutting_begin[a + 1]; ++k) {
     const uint32_t b = P.cutting[k];
-    cutting_.push_back({v.centers[b] - q, v.sas_radii[b] * v.sas_radii[b]});
+    if (!first || std::find(first->begin(), first->end(), b) == first->end()) add(b);
   }
   f.cut_end = uint32_t(cutting_.size());
   faces_.push_back(f);
@@ -215,24 +218,28 @@ void ConcaveClipFeatures::add_face(const ConcaveClipView& v, const Vec3d& q, uin
 
 // Distance to the probe path of one exposed ring arc; HUGE_VAL where the nearest point of
 // the ring lies outside the arc (then an end, a vertex, is nearer).
-double ConcaveClipFeatures::arc_distance(const Arc& a, const Vec3d& x) const {
+double ConcaveClipFeatures::arc_distance(const Arc& a, const Vec3d& x, double bound) const {
   const Vec3d rel = x - a.center;
   const double z = dot(rel, a.axis);
   const Vec3d pr = rel - a.axis * z;
   const double sr = length(pr);
-  if (!(sr > 0)) return std::hypot(z, a.rho);  // on the axis: every ring point is nearest
+  if (!(sr > 0)) return std::sqrt(z * z + a.rho * a.rho);  // on the axis: every ring point is nearest
+  const double d2 = z * z + (sr - a.rho) * (sr - a.rho);  // to the whole ring
+  if (!(d2 < bound * bound)) return HUGE_VAL;  // no nearer than the bound: the azimuth is not needed
+  const double d = std::sqrt(d2);
   const double psi = wrap_2pi(std::atan2(dot(pr, a.e2), dot(pr, a.e1)));
   if (wrap_2pi(psi - a.t1) > a.t2 - a.t1) return HUGE_VAL;
-  return std::hypot(z, sr - a.rho);
+  return d;
 }
 
 // Distance to the exposed face of an SAS sphere; HUGE_VAL where the radial projection is
 // covered by a cutting SAS ball (a point on a circle counts as exposed: there the arc
 // gives the same distance).
-double ConcaveClipFeatures::face_distance(const Face& f, const Vec3d& x) const {
+double ConcaveClipFeatures::face_distance(const Face& f, const Vec3d& x, double bound) const {
   const Vec3d dx = x - f.center;
   const double l = length(dx);
   if (!(l > 0)) return f.R;
+  if (!(std::fabs(l - f.R) < bound)) return HUGE_VAL;  // no nearer than the bound: exposure not needed
   const Vec3d y = f.center + dx * (f.R / l);
   for (uint32_t k = f.cut_begin; k < f.cut_end; ++k)
     if (length2(y - cutting_[k].first) < cutting_[k].second) return HUGE_VAL;
@@ -245,11 +252,11 @@ double ConcaveClipFeatures::vertex_distance(const Vec3d& x) const {
   return best;
 }
 
-double ConcaveClipFeatures::moving_distance(const Vec3d& x) const {
-  double best = HUGE_VAL;
-  for (const Arc& a : arcs_) best = std::min(best, arc_distance(a, x));
-  for (const Face& f : faces_) best = std::min(best, face_distance(f, x));
-  return best;
+double ConcaveClipFeatures::moving_distance(const Vec3d& x, double bound) const {
+  double best = bound;
+  for (const Arc& a : arcs_) best = std::min(best, arc_distance(a, x, best));
+  for (const Face& f : faces_) best = std::min(best, face_distance(f, x, best));
+  return best < bound ? best : HUGE_VAL;
 }
 
 std::vector<std::pair<Vec3d, double>> ConcaveClipFeatures::moving_support() const {
@@ -421,7 +428,7 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
       cand.add_face(v, q, a);
     }
   }
-  for (uint32_t a : c.atoms) own_faces.add_face(v, q, a);
+  for (uint32_t a : c.atoms) own_faces.add_face(v, q, a, &c.atoms);
   bool clipped = false;
   // (1) Probe positions sampled along each candidate arc: the clip cap of each, against
   // the polygon (exactly) and the vertex caps.
@@ -429,18 +436,21 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
   for (size_t wi = 0; wi < windows.size() && !clipped; ++wi) {
     const SesSaddle& s = P.saddles[arcs[window_arc[wi]].first];
     const auto [lo, hi] = windows[wi];
-    constexpr int kSamples = 32;
+    constexpr int kSamples = 8;
     for (int j = 0; j <= kSamples && !clipped; ++j) {
       const double psi = lo + (hi - lo) * j / kSamples;
       const Vec3d y = s.ring_center + (s.e1 * std::cos(psi) + s.e2 * std::sin(psi)) * s.ring_radius;
       const double dy = length(y - q);
       if (!(dy < 2 * p) || !(dy > 0)) continue;
       const Vec3d ax = (y - q) / dy;
-      const double cr = dy / (2 * p), radius = std::acos(std::min(1.0, cr));
-      if (angle_to_polygon(poly, ax) >= radius) continue;
+      const double cr = std::min(1.0, dy / (2 * p)), sr = std::sqrt((1 - cr) * (1 + cr));
+      if (cos_to_polygon(poly, ax) <= cr) continue;  // the clip cap misses the polygon
+      // Inside one vertex cap (axis angle <= R - r, R >= r): cos(angle) >= cos(R - r).
       bool covered = false;
-      for (const SphereCap& vc : vcaps)
-        covered = covered || std::acos(std::clamp(dot(ax, vc.n), -1.0, 1.0)) + radius <= std::acos(vc.a) + 1e-9;
+      for (const SphereCap& vc : vcaps) {
+        const double sR = std::sqrt((1 - vc.a) * (1 + vc.a));
+        covered = covered || (vc.a <= cr && dot(ax, vc.n) >= vc.a * cr + sR * sr - 1e-12);
+      }
       if (covered) continue;
       // Exact: the area of polygon ∩ clip cap outside every vertex cap.
       region.clear();
@@ -454,7 +464,7 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
   // candidate arc and face, and against the faces of the touching atoms.
   std::vector<uint32_t> own_hit;
   {
-    constexpr int N = 12;
+    constexpr int N = 8;
     for (size_t fan = 1; fan + 1 < m; ++fan)
       for (int a = 0; a <= N; ++a)
         for (int b = 0; a + b <= N; ++b) {
@@ -465,9 +475,9 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
           for (const SphereCap& vc : vcaps) in_cap = in_cap || dot(u, vc.n) > vc.a;
           if (in_cap) continue;
           const Vec3d x = u * p;  // relative to q
-          clipped = clipped || cand.distance(x) < p * (1 - 1e-9);
+          clipped = clipped || cand.moving_distance(x, p * (1 - 1e-9)) < HUGE_VAL;
           for (size_t k = 0; k < m; ++k)
-            if (own_faces.face_distance(own_faces.faces_[k], x) < p * (1 - 1e-7) &&
+            if (own_faces.face_distance(own_faces.faces_[k], x, p * (1 - 1e-7)) < HUGE_VAL &&
                 std::find(own_hit.begin(), own_hit.end(), c.atoms[k]) == own_hit.end())
               own_hit.push_back(c.atoms[k]);
         }

@@ -28,6 +28,7 @@
 // 1e-14 rad). Tolerance: 1e-11 of the unit sphere's area per patch.
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -58,11 +59,15 @@ class ConcaveClipFeatures {
   // Distance from q + x_rel to the nearest feature; HUGE_VAL where none applies.
   double distance(const Vec3d& x_rel) const { return std::min(vertex_distance(x_rel), moving_distance(x_rel)); }
   double vertex_distance(const Vec3d& x_rel) const;  // the other fixed probes only
-  double moving_distance(const Vec3d& x_rel) const;  // the arcs and faces only
+  // The arcs and faces only; with a bound, HUGE_VAL unless some feature is nearer than it
+  // (the exposure and azimuth tests are skipped for the features farther than the bound).
+  double moving_distance(const Vec3d& x_rel, double bound = HUGE_VAL) const;
   // Caps of the unit sphere of q that contain every point the arcs and faces clip
   // (rigorous: the probe path is sampled and each sample's ball grown by the spacing).
   std::vector<std::pair<Vec3d, double>> moving_support() const;  // (axis, angular radius)
-  bool clips(const Vec3d& x_rel) const { return distance(x_rel) < threshold_; }
+  bool clips(const Vec3d& x_rel) const {
+    return vertex_distance(x_rel) < threshold_ || moving_distance(x_rel, threshold_) < threshold_;
+  }
   double probe_A() const { return p_; }
 
  private:
@@ -78,9 +83,9 @@ class ConcaveClipFeatures {
     uint32_t cut_begin = 0, cut_end = 0;  // into cutting_
   };
   void add_arc(const ConcaveClipView& v, const Vec3d& q, uint32_t saddle, uint32_t arc);
-  void add_face(const ConcaveClipView& v, const Vec3d& q, uint32_t atom);
-  double arc_distance(const Arc& a, const Vec3d& x) const;
-  double face_distance(const Face& f, const Vec3d& x) const;
+  void add_face(const ConcaveClipView& v, const Vec3d& q, uint32_t atom, const std::vector<uint32_t>* first = nullptr);
+  double arc_distance(const Arc& a, const Vec3d& x, double bound = HUGE_VAL) const;
+  double face_distance(const Face& f, const Vec3d& x, double bound = HUGE_VAL) const;
   std::vector<Vec3d> vertices_;
   std::vector<Arc> arcs_;
   std::vector<Face> faces_;
@@ -103,9 +108,9 @@ ConcaveIntegral clipped_concave_integral(const ConcaveClipView& v, const SesConc
 // Given: the saddles of the atoms whose SAS spheres pass within 2 p of q (`near_saddles`,
 // indices into saddles) and those atoms (`near_atoms`). Detection, for each arc (except
 // those ending at q): the clip cap {x : |x - y| < p} of probe positions y sampled along the
-// part of the arc within 2 p of q (32 per arc), tested exactly against the polygon and
+// part of the arc within 2 p of q (9 per window), tested exactly against the polygon and
 // conservatively against the vertex caps (inside one cap = covered); for each arc and face:
-// a barycentric grid of 91 points per fan triangle of the polygon outside the vertex caps.
+// a barycentric grid of 42 points per fan triangle of the polygon outside the vertex caps.
 // An intrusion narrower than both samplings is missed (its area is then below their
 // spacing's square). Lists stay empty for a regular patch.
 void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& near_saddles,

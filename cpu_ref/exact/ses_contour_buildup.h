@@ -37,8 +37,8 @@
 //    sphere-torus curve (or a circle) of a moving probe; such patches get the arcs and
 //    faces within reach (SesConcave::clip_arcs, clip_faces) and are integrated
 //    (cpu_ref/exact/ses_concave_clip.h). Detection: probe positions sampled along each arc
-//    within 2 p (32 per arc, each one's clip cap tested exactly against the polygon) and
-//    91 points per fan triangle of the polygon against every arc and face; an intrusion
+//    within 2 p (9 per window, each one's clip cap tested exactly against the polygon) and
+//    42 points per fan triangle of the polygon against every arc and face; an intrusion
 //    thinner than both samplings is missed. No real clip was met in 60,000 random 14-atom
 //    clusters (probes 1 - 8 A) nor on 1CRN, 1UBQ, 1TII, 1AF6 with hydrogens (probes 1.4,
 //    2.0 A): the detection, conservative, flagged 7 patches of the clusters and 3 of 1AF6,

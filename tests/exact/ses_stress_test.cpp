@@ -19,39 +19,17 @@
 #include "cpu_ref/exact/ses_concave_clip.h"
 #include "tests/exact/brute_ses.h"
 #include "tests/exact/ses_stress_support.h"
+#include "tests/support/ses_clusters.h"
 #include "tests/support/test_paths.h"
 
 using namespace ocular;
 using ocular::test::BruteSes;
 using ocular::test::expect_sound;
+using ocular::test::phantom_saddle_cluster;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// The 14-atom cluster (radii 1.2 - 2.0 A in a box of 8 A) that was refused at p = 3 as
-// "entered by the probe rolling over atoms 8 and 12": atom 8 is buried from p = 1.934, and
-// the union-of-caps routine read two caps larger than hemispheres with nearly opposite
-// axes as disjoint, so that a phantom saddle 8-12 of 3.85 rad appeared (5.7 A^2, and a
-// surface with a hole: volume 2.1 % off the grid integration).
-const std::pair<Vec3d, double> kCluster[] = {
-    {{0.420321, 3.621475, 3.875581}, 1.2011},   {{0.272887, -1.685262, 0.617253}, 1.4130},
-    {{2.231103, 3.136511, -3.394545}, 1.8605},  {{-3.796025, 0.721850, 0.274026}, 1.6650},
-    {{2.197734, 3.823295, 0.892796}, 1.9570},   {{-0.536828, 2.334611, -0.347980}, 1.8613},
-    {{-0.466513, -0.063872, 1.852076}, 1.8611}, {{-3.431878, -2.202810, 1.437594}, 1.7701},
-    {{1.230355, 2.715707, -2.877117}, 1.2122},  {{-1.315534, 2.378067, 2.900251}, 1.5230},
-    {{2.913243, -3.475573, 3.001977}, 1.3678},  {{-3.925684, -0.476406, 0.937824}, 1.6358},
-    {{-0.668129, 1.837224, -2.895422}, 1.9148}, {{-2.103925, -3.510650, 1.551760}, 1.6908},
-};
-
-void cluster(std::vector<Vec3d>& c, std::vector<double>& r) {
-  c.clear();
-  r.clear();
-  for (const auto& a : kCluster) {
-    c.push_back(a.first);
-    r.push_back(a.second);
-  }
-}
 
 }  // namespace
 
@@ -98,7 +76,7 @@ TEST(ExposedRegion, TwoCapsLargerThanHemispheresAlwaysMeet) {
 TEST(SesStress, BuriedSmallAtomGivesNoPhantomSaddle) {
   std::vector<Vec3d> c;
   std::vector<double> r;
-  cluster(c, r);
+  phantom_saddle_cluster(c, r);
   SesPatches P = ses_contour_buildup(c, r, 1.934);
   EXPECT_EQ(P.buried[8], 1) << "atom 8: its SAS sphere lies inside the others'";
   for (const SesSaddle& s : P.saddles) EXPECT_FALSE(s.i == 8 || s.j == 8) << s.i << "-" << s.j;

@@ -28,6 +28,7 @@
 #include "gpu/compute/ses_contour_buildup_cl.h"
 #include "tests/support/cl_test_support.h"
 #include "tests/support/gpu_test_support.h"
+#include "tests/support/ses_clusters.h"
 #include "tests/support/test_paths.h"
 
 using namespace ocular;
@@ -380,6 +381,21 @@ TEST(SesContourBuildupGpu, RandomCluster30) {
     ++tested;
   }
   EXPECT_EQ(tested, 3);
+}
+
+// The cluster whose buried atom 8 the reference once gave a phantom saddle (two caps larger
+// than hemispheres read as disjoint: tests/support/ses_clusters.h). The OpenCL build must
+// agree with the fixed reference: atom 8 buried, no torus of it, same counts and probes.
+TEST(SesContourBuildupGpu, BuriedSmallAtomGivesNoPhantomSaddle) {
+  REQUIRE_CL();
+  std::vector<Vec3d> c;
+  std::vector<double> r;
+  ocular::test::phantom_saddle_cluster(c, r);
+  for (double p : {1.934, 2.2, 3.0}) {
+    const Compared cmp = compare_with_reference(make_surface(c, r, p), Vec3d{0, 0, 0}, "phantom p " + std::to_string(p));
+    EXPECT_EQ(cmp.gpu.atoms[8].ids[3] & 1, 1) << p;
+    for (const SesTorusGpu& t : cmp.gpu.tori) EXPECT_FALSE(t.ids[0] == 8 || t.ids[1] == 8) << p;
+  }
 }
 
 // A large probe: many spindle tori (rho < p) and overlapping fixed probes.
