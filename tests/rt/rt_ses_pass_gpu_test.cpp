@@ -543,15 +543,16 @@ TEST(RtSesPassGpu, ThreeAtomsHaveConcavePatchesAndNoHoles) {
 }
 
 // Crambin with probe `probe`, W x H: checks and (`timed`) the frame time.
-void check_crambin(double probe, int W, int H, bool timed) {
-  SCOPED_TRACE("probe " + std::to_string(probe));
+void check_crambin(double probe, int W, int H, bool timed, const std::string& file = "1crn.pdb",
+                   size_t min_atoms = 300) {
+  SCOPED_TRACE(file + " probe " + std::to_string(probe));
   auto t_lap = std::chrono::steady_clock::now();
   auto lap = [&](const char* what) {
     const auto now = std::chrono::steady_clock::now();
     std::printf("[crambin]   %s: %.2f s\n", what, std::chrono::duration<double>(now - t_lap).count());
     t_lap = now;
   };
-  Scene scene = scene_for_structure(test::scenes_dir() + "/structures/1crn.pdb", ReprType::Ses);
+  Scene scene = scene_for_structure(test::scenes_dir() + "/structures/" + file, ReprType::Ses);
   for (Representation& r : scene.representations) r.probe_radius_A = probe;
   load_scene_structures(scene);
   scene.image.width = W;
@@ -559,7 +560,7 @@ void check_crambin(double probe, int W, int H, bool timed) {
   SceneGeometry g = build_geometry(scene);
   ASSERT_EQ(g.ses_surfaces.size(), 1u);
   const SesSurfacePrim& surf = g.ses_surfaces[0];
-  ASSERT_GT(surf.atoms.size(), 300u);
+  ASSERT_GT(surf.atoms.size(), min_atoms);
   const Camera cam = make_camera(scene, g);
   const Vec3d local = rt::make_rt_view(cam, g.bounds()).local_origin;
   SesPatches cpu;
@@ -708,6 +709,14 @@ TEST(RtSesPassGpu, CrambinHasNoHolesAndLiesBetweenItsVdwAndSasSurfaces) {
   check_crambin(1.4, 640, 480, true);
   check_crambin(0.5, 320, 240, false);
   check_crambin(2.0, 320, 240, false);
+}
+
+// With its hydrogens (issue 12: once refused at some probes, now every probe): the same
+// checks on the rt pass against the exact SES.
+TEST(RtSesPassGpu, ProtonatedCrambinHasNoHolesEither) {
+  REQUIRE_GL();
+  check_crambin(1.4, 320, 240, false, "1crn_h.pdb", 600);
+  check_crambin(2.0, 320, 240, false, "1crn_h.pdb", 600);
 }
 
 // Through Backend: the OpenCL Contour-Buildup's patches drawn by the same pass agree
