@@ -198,19 +198,12 @@ void ConcaveClipFeatures::add_arc(const ConcaveClipView& v, const Vec3d& q, uint
   arcs_.push_back({s.ring_center - q, s.axis, s.e1, s.e2, s.ring_radius, s.arcs[arc].first, s.arcs[arc].second});
 }
 
-void ConcaveClipFeatures::add_face(const ConcaveClipView& v, const Vec3d& q, uint32_t a,
-                                   const std::vector<uint32_t>* first) {
+void ConcaveClipFeatures::add_face(const ConcaveClipView& v, const Vec3d& q, uint32_t a) {
   const SesPatches& P = v.patches;
   Face f{v.centers[a] - q, v.sas_radii[a], uint32_t(cutting_.size()), 0};
-  auto add = [&](uint32_t b) { cutting_.push_back({v.centers[b] - q, v.sas_radii[b] * v.sas_radii[b]}); };
-  // The balls most likely to cover the projection first (for a touching atom: the other
-  // touching atoms, whose caps hold the polygon's image); the test stops at the first.
-  if (first)
-    for (uint32_t b : *first)
-      if (b != a) add(b);
   for (uint32_t k = P.cutting_begin[a]; k < P.cutting_begin[a + 1]; ++k) {
     const uint32_t b = P.cutting[k];
-    if (!first || std::find(first->begin(), first->end(), b) == first->end()) add(b);
+    cutting_.push_back({v.centers[b] - q, v.sas_radii[b] * v.sas_radii[b]});
   }
   f.cut_end = uint32_t(cutting_.size());
   faces_.push_back(f);
@@ -410,25 +403,33 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
   }
   // Candidate faces: atoms (not this probe's) whose exposed face comes within 2 p of q:
   // the radial projection of q is exposed, or one of the candidate arcs bounds the face.
+  // Distance from x (absolute) to the exposed face of atom a, HUGE_VAL unless below the
+  // bound: ConcaveClipFeatures::face_distance's rule on the patches' own arrays, without
+  // copying the cutting balls (detection only; `first`: balls to try first).
+  auto face_dist = [&](uint32_t a, const Vec3d& x, double bound, const std::vector<uint32_t>* first) {
+    const Vec3d dx = x - v.centers[a];
+    const double l = length(dx), Ra = v.sas_radii[a];
+    if (!(l > 0)) return Ra;
+    if (!(std::fabs(l - Ra) < bound)) return HUGE_VAL;
+    const Vec3d y = v.centers[a] + dx * (Ra / l);
+    auto covers = [&](uint32_t b) { return length2(y - v.centers[b]) < v.sas_radii[b] * v.sas_radii[b]; };
+    if (first)
+      for (uint32_t b : *first)
+        if (b != a && covers(b)) return HUGE_VAL;
+    for (uint32_t k = P.cutting_begin[a]; k < P.cutting_begin[a + 1]; ++k)
+      if (covers(P.cutting[k])) return HUGE_VAL;
+    return std::fabs(l - Ra);
+  };
   std::vector<uint32_t> faces;
-  ConcaveClipFeatures cand, own_faces;
-  cand.p_ = own_faces.p_ = p;
+  ConcaveClipFeatures cand;
+  cand.p_ = p;
   for (const auto& [si, k] : arcs) cand.add_arc(v, q, si, k);
   for (uint32_t a : near_atoms) {
     if (P.buried[a] || own(a) || !(length(v.centers[a] - q) < v.sas_radii[a] + 2 * p)) continue;
     bool near = false;
     for (const auto& [si, k] : arcs) near = near || P.saddles[si].i == a || P.saddles[si].j == a;
-    if (!near) {
-      ConcaveClipFeatures one;
-      one.add_face(v, q, a);
-      near = one.face_distance(one.faces_[0], Vec3d{0, 0, 0}) < 2 * p;
-    }
-    if (near) {
-      faces.push_back(a);
-      cand.add_face(v, q, a);
-    }
+    if (near || face_dist(a, q, 2 * p, nullptr) < 2 * p) faces.push_back(a);
   }
-  for (uint32_t a : c.atoms) own_faces.add_face(v, q, a, &c.atoms);
   bool clipped = false;
   // (1) Probe positions sampled along each candidate arc: the clip cap of each, against
   // the polygon (exactly) and the vertex caps.
@@ -475,11 +476,14 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
           for (const SphereCap& vc : vcaps) in_cap = in_cap || dot(u, vc.n) > vc.a;
           if (in_cap) continue;
           const Vec3d x = u * p;  // relative to q
+          const Vec3d xa = q + x;
           clipped = clipped || cand.moving_distance(x, p * (1 - 1e-9)) < HUGE_VAL;
-          for (size_t k = 0; k < m; ++k)
-            if (own_faces.face_distance(own_faces.faces_[k], x, p * (1 - 1e-7)) < HUGE_VAL &&
-                std::find(own_hit.begin(), own_hit.end(), c.atoms[k]) == own_hit.end())
-              own_hit.push_back(c.atoms[k]);
+          for (size_t fi = 0; fi < faces.size() && !clipped; ++fi)
+            clipped = face_dist(faces[fi], xa, p * (1 - 1e-9), nullptr) < HUGE_VAL;
+          for (uint32_t o : c.atoms)
+            if (std::find(own_hit.begin(), own_hit.end(), o) == own_hit.end() &&
+                face_dist(o, xa, p * (1 - 1e-7), &c.atoms) < HUGE_VAL)
+              own_hit.push_back(o);
         }
   }
   if (!clipped && own_hit.empty()) return;

@@ -83,7 +83,7 @@ class ConcaveClipFeatures {
     uint32_t cut_begin = 0, cut_end = 0;  // into cutting_
   };
   void add_arc(const ConcaveClipView& v, const Vec3d& q, uint32_t saddle, uint32_t arc);
-  void add_face(const ConcaveClipView& v, const Vec3d& q, uint32_t atom, const std::vector<uint32_t>* first = nullptr);
+  void add_face(const ConcaveClipView& v, const Vec3d& q, uint32_t atom);
   double arc_distance(const Arc& a, const Vec3d& x, double bound = HUGE_VAL) const;
   double face_distance(const Face& f, const Vec3d& x, double bound = HUGE_VAL) const;
   std::vector<Vec3d> vertices_;
