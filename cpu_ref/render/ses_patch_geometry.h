@@ -47,7 +47,7 @@ struct SesPatchCounts {
 
 class SesPatchGeometry {
  public:
-  // Runs the Contour-Buildup (InputError for the cases it refuses).
+  // Runs the Contour-Buildup (InputError for bad input; see ses_contour_buildup.h).
   SesPatchGeometry(const SesSurfacePrim& surface, const Vec3d& shift);
 
   size_t primitive_count() const { return kinds_.size(); }
