@@ -31,14 +31,8 @@ struct TrrHeader {
   uint64_t read_bytes = 0;   // the header, box, virial, pressure and x: what read_frame reads
 };
 
-enum class HeaderStatus { Ok, Truncated, Damaged, OtherNatoms };
-
-struct HeaderResult {
-  HeaderStatus status = HeaderStatus::Ok;
-  uint64_t at = 0;      // file byte of the problem
-  std::string what;     // damaged: what is wrong
-  uint64_t needed = 0;  // truncated: the bytes the frame needs from its start
-};
+using HeaderStatus = XdrHeaderStatus;
+using HeaderResult = XdrHeaderResult;
 
 // The frame at file byte `offset` from its first n bytes (kMaxHeaderBytes are enough);
 // `left` = bytes from `offset` to the end of the file; natoms_expected < 0: any natoms.
@@ -182,16 +176,7 @@ void TrrReader::build_index() {
            "natoms " + std::to_string(h.natoms) + " differs from frame 0's " + std::to_string(natoms) +
                " (a TRR file holds one system)");
     if (r.status != HeaderStatus::Ok) {
-      if (frames == 0) {
-        if (r.status == HeaderStatus::Truncated)
-          fail(0, offset,
-               "truncated: the first frame needs " + std::to_string(r.needed) + " bytes, the file has " +
-                   std::to_string(size) + " (no complete frame)");
-        fail(0, r.at, r.what);
-      }
-      stop = r.status == HeaderStatus::Truncated
-                 ? xdr_truncated_warning(size, frames, offset, r.needed)
-                 : xdr_damaged_warning(r.at, frames, "frame " + std::to_string(frames) + ": " + r.what);
+      stop = xdr_index_stop(path(), r, frames, offset, size);
       break;
     }
     natoms = h.natoms;

@@ -107,4 +107,18 @@ std::string xdr_damaged_warning(uint64_t at_byte, size_t complete_frames, const 
          " complete frames (" + what + "); the rest is ignored";
 }
 
+std::string xdr_index_stop(const std::string& path, const XdrHeaderResult& r, size_t complete_frames,
+                           uint64_t frame_offset, uint64_t file_size) {
+  if (complete_frames == 0) {
+    if (r.status == XdrHeaderStatus::Truncated)
+      throw_xdr_error(path, 0, frame_offset,
+                      "truncated: the first frame needs " + std::to_string(r.needed) + " bytes, the file has " +
+                          std::to_string(file_size) + " (no complete frame)");
+    throw_xdr_error(path, 0, r.at, r.what);
+  }
+  return r.status == XdrHeaderStatus::Truncated
+             ? xdr_truncated_warning(file_size, complete_frames, frame_offset, r.needed)
+             : xdr_damaged_warning(r.at, complete_frames, "frame " + std::to_string(complete_frames) + ": " + r.what);
+}
+
 }  // namespace ocular

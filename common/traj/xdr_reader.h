@@ -116,6 +116,21 @@ class XdrCursor {
 // Appends to a frame index, checking the memory limit each time the index would grow.
 void append_to_frame_index(std::vector<uint64_t>* index, uint64_t value, const std::string& path);
 
+// What a reader's header parser says of the frame at some file byte (XTC and TRR).
+enum class XdrHeaderStatus { Ok, Truncated, Damaged, OtherNatoms };
+struct XdrHeaderResult {
+  XdrHeaderStatus status = XdrHeaderStatus::Ok;
+  uint64_t at = 0;      // file byte of the problem
+  std::string what;     // damaged: what is wrong
+  uint64_t needed = 0;  // truncated: the bytes the frame needs from its start
+};
+
+// The end of an index walk at frame `complete_frames` (at `frame_offset`), whose header is
+// truncated or damaged: at frame 0 it throws (no complete frame: an error naming the file,
+// frame 0 and the byte), later it returns the warning that the rest is ignored.
+std::string xdr_index_stop(const std::string& path, const XdrHeaderResult& r, size_t complete_frames,
+                           uint64_t frame_offset, uint64_t file_size);
+
 // The warning of a reader that stopped indexing before the file's end (without the path:
 // TrajectoryReader::warning() is said by the caller, who names the file):
 // "truncated at byte SIZE after K complete frames (frame K at byte OFF needs N bytes); the

@@ -67,14 +67,8 @@ struct XtcHeader {
   uint64_t frame_bytes = 0;  // the whole frame
 };
 
-enum class HeaderStatus { Ok, Truncated, Damaged };
-
-struct HeaderResult {
-  HeaderStatus status = HeaderStatus::Ok;
-  uint64_t at = 0;      // file byte of the problem
-  std::string what;     // damaged: what is wrong
-  uint64_t needed = 0;  // truncated: the bytes the frame needs from its start
-};
+using HeaderStatus = XdrHeaderStatus;
+using HeaderResult = XdrHeaderResult;
 
 // The framing of the frame at file byte `offset`, from its first n bytes (92 are enough);
 // `left` = bytes from `offset` to the end of the file.
@@ -397,16 +391,7 @@ void XtcReader::build_index() {
     XtcHeader h;
     const HeaderResult r = parse_framing(head, n, offset, size - offset, &h);
     if (r.status != HeaderStatus::Ok) {
-      if (k == 0) {
-        if (r.status == HeaderStatus::Truncated)
-          fail(0, offset,
-               "truncated: the first frame needs " + std::to_string(r.needed) + " bytes, the file has " +
-                   std::to_string(size) + " (no complete frame)");
-        fail(0, r.at, r.what);
-      }
-      warning_ = r.status == HeaderStatus::Truncated
-                     ? xdr_truncated_warning(size, k, offset, r.needed)
-                     : xdr_damaged_warning(r.at, k, "frame " + std::to_string(k) + ": " + r.what);
+      warning_ = xdr_index_stop(path(), r, k, offset, size);
       break;
     }
     if (k == 0) natoms_ = size_t(h.natoms);

@@ -113,7 +113,6 @@ SesArea ses_area_from_patches(const SesPatches& P, const std::vector<Vec3d>& cen
   for (size_t i = 0; i < n; ++i) sas[i] = radii[i] + p;
   const ConcaveClipView view{centers, sas, P};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, P.concave.size(), 16), [&](const tbb::blocked_range<size_t>& range) {
-    std::vector<SphereCap> caps;
     std::vector<Vec3d> d;
     for (size_t ci = range.begin(); ci != range.end(); ++ci) {
       const SesConcave& c = P.concave[ci];
@@ -143,14 +142,7 @@ SesArea ses_area_from_patches(const SesPatches& P, const std::vector<Vec3d>& cen
       } else {
         // The polygon is the sphere minus the hemispheres beyond its edges; minus the caps
         // inside the overlapping probes' balls (radical plane at half the distance).
-        caps.clear();
-        for (size_t k = 0; k < m; ++k) caps.push_back({-normalize(cross(d[k], d[(k + 1) % m])), 0.0});
-        for (uint32_t o : c.overlaps) {
-          Vec3d D = P.concave[o].center - c.center;
-          double dist = length(D);
-          caps.push_back({D / dist, dist / (2 * p)});
-        }
-        CapRegion reg = exposed_region(caps);
+        CapRegion reg = exposed_region(concave_region_caps(view, c));
         unit_area = reg.area;
         unit_mom = reg.moment;
       }

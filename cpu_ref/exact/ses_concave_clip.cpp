@@ -20,6 +20,19 @@ double wrap_2pi(double t) {
   return t < 0 ? t + kTwoPi : t;
 }
 
+// Distance from x to the exposed face of the SAS sphere (center c, radius R); HUGE_VAL where
+// it is not below `bound` (then the exposure is not tested) or where the radial projection y
+// is covered (`covered(y)`: inside a cutting SAS ball; a point on a circle counts as
+// exposed: there the arc gives the same distance).
+template <class Covered>
+double exposed_face_distance(const Vec3d& c, double R, const Vec3d& x, double bound, Covered covered) {
+  const Vec3d dx = x - c;
+  const double l = length(dx);
+  if (!(l > 0)) return R;
+  if (!(std::fabs(l - R) < bound)) return HUGE_VAL;
+  return covered(c + dx * (R / l)) ? HUGE_VAL : std::fabs(l - R);
+}
+
 // The polygon of a concave patch on its unit sphere: contact directions and inward edge
 // normals (the inside is dot(u, m_k) >= 0 for every edge k).
 struct Polygon {
@@ -225,18 +238,12 @@ double ConcaveClipFeatures::arc_distance(const Arc& a, const Vec3d& x, double bo
   return d;
 }
 
-// Distance to the exposed face of an SAS sphere; HUGE_VAL where the radial projection is
-// covered by a cutting SAS ball (a point on a circle counts as exposed: there the arc
-// gives the same distance).
 double ConcaveClipFeatures::face_distance(const Face& f, const Vec3d& x, double bound) const {
-  const Vec3d dx = x - f.center;
-  const double l = length(dx);
-  if (!(l > 0)) return f.R;
-  if (!(std::fabs(l - f.R) < bound)) return HUGE_VAL;  // no nearer than the bound: exposure not needed
-  const Vec3d y = f.center + dx * (f.R / l);
-  for (uint32_t k = f.cut_begin; k < f.cut_end; ++k)
-    if (length2(y - cutting_[k].first) < cutting_[k].second) return HUGE_VAL;
-  return std::fabs(l - f.R);
+  return exposed_face_distance(f.center, f.R, x, bound, [&](const Vec3d& y) {
+    for (uint32_t k = f.cut_begin; k < f.cut_end; ++k)
+      if (length2(y - cutting_[k].first) < cutting_[k].second) return true;
+    return false;
+  });
 }
 
 double ConcaveClipFeatures::vertex_distance(const Vec3d& x) const {
@@ -278,18 +285,29 @@ std::vector<std::pair<Vec3d, double>> ConcaveClipFeatures::moving_support() cons
   return caps;
 }
 
-ConcaveIntegral clipped_concave_integral(const ConcaveClipView& v, const SesConcave& c) {
-  const Polygon poly = polygon_of(v, c);
+std::vector<SphereCap> concave_vertex_caps(const ConcaveClipView& v, const SesConcave& c) {
   const double p = v.patches.probe_A;
-  // The polygon minus the vertex caps, exactly (as ses_area.cpp does for a regular patch).
   std::vector<SphereCap> caps;
-  for (const Vec3d& m : poly.m) caps.push_back({-m, 0.0});
   for (uint32_t o : c.overlaps) {
     const Vec3d D = v.patches.concave[o].center - c.center;
     const double d = length(D);
     caps.push_back({D / d, d / (2 * p)});
   }
-  const CapRegion closed = exposed_region(caps);
+  return caps;
+}
+
+std::vector<SphereCap> concave_region_caps(const ConcaveClipView& v, const SesConcave& c) {
+  std::vector<SphereCap> caps;
+  for (const Vec3d& m : polygon_of(v, c).m) caps.push_back({-m, 0.0});
+  for (const SphereCap& vc : concave_vertex_caps(v, c)) caps.push_back(vc);
+  return caps;
+}
+
+ConcaveIntegral clipped_concave_integral(const ConcaveClipView& v, const SesConcave& c) {
+  const Polygon poly = polygon_of(v, c);
+  const double p = v.patches.probe_A;
+  // The polygon minus the vertex caps, exactly (as for a regular patch).
+  const CapRegion closed = exposed_region(concave_region_caps(v, c));
   Vec3d zs{0, 0, 0};
   for (const Vec3d& d : poly.d) zs += d;
   const ConcaveClipFeatures features(v, c);
@@ -355,13 +373,7 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
   const Polygon poly = polygon_of(v, c);
   const size_t m = poly.d.size();
   auto own = [&](uint32_t a) { return std::find(c.atoms.begin(), c.atoms.end(), a) != c.atoms.end(); };
-  // Vertex caps on the unit sphere of q: axis, cosine of the angular radius.
-  std::vector<SphereCap> vcaps;
-  for (uint32_t o : c.overlaps) {
-    const Vec3d D = P.concave[o].center - q;
-    const double d = length(D);
-    vcaps.push_back({D / d, d / (2 * p)});
-  }
+  const std::vector<SphereCap> vcaps = concave_vertex_caps(v, c);
 
   // Candidate arcs: rings within 2 p of q whose arc meets that window, except the arcs of
   // this probe's own rings that end at q.
@@ -407,18 +419,15 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
   // bound: ConcaveClipFeatures::face_distance's rule on the patches' own arrays, without
   // copying the cutting balls (detection only; `first`: balls to try first).
   auto face_dist = [&](uint32_t a, const Vec3d& x, double bound, const std::vector<uint32_t>* first) {
-    const Vec3d dx = x - v.centers[a];
-    const double l = length(dx), Ra = v.sas_radii[a];
-    if (!(l > 0)) return Ra;
-    if (!(std::fabs(l - Ra) < bound)) return HUGE_VAL;
-    const Vec3d y = v.centers[a] + dx * (Ra / l);
-    auto covers = [&](uint32_t b) { return length2(y - v.centers[b]) < v.sas_radii[b] * v.sas_radii[b]; };
-    if (first)
-      for (uint32_t b : *first)
-        if (b != a && covers(b)) return HUGE_VAL;
-    for (uint32_t k = P.cutting_begin[a]; k < P.cutting_begin[a + 1]; ++k)
-      if (covers(P.cutting[k])) return HUGE_VAL;
-    return std::fabs(l - Ra);
+    return exposed_face_distance(v.centers[a], v.sas_radii[a], x, bound, [&](const Vec3d& y) {
+      auto covers = [&](uint32_t b) { return length2(y - v.centers[b]) < v.sas_radii[b] * v.sas_radii[b]; };
+      if (first)
+        for (uint32_t b : *first)
+          if (b != a && covers(b)) return true;
+      for (uint32_t k = P.cutting_begin[a]; k < P.cutting_begin[a + 1]; ++k)
+        if (covers(P.cutting[k])) return true;
+      return false;
+    });
   };
   std::vector<uint32_t> faces;
   ConcaveClipFeatures cand;

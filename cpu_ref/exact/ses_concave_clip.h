@@ -93,6 +93,12 @@ class ConcaveClipFeatures {
   double p_ = 0, threshold_ = 0;
 };
 
+// Caps of the unit sphere of q: the balls of the overlapping fixed probes (axis toward the
+// other probe, cosine d / 2p); with the hemispheres beyond the polygon's edges, the caps
+// whose complement is the patch's closed-form region (polygon minus vertex caps).
+std::vector<SphereCap> concave_vertex_caps(const ConcaveClipView& v, const SesConcave& c);
+std::vector<SphereCap> concave_region_caps(const ConcaveClipView& v, const SesConcave& c);
+
 struct ConcaveIntegral {
   double unit_area = 0;  // area of the kept region on the unit sphere
   Vec3d unit_moment;     // integral of u dA over it (u the unit direction from q)

@@ -5,4 +5,6 @@
 
 #include "tests/exact/ses_stress_support.h"
 
-TEST(SesStressSlow, TenThousandRandomClusters) { ocular::test::run_random_clusters(10000, 3000); }
+TEST(SesStressSlow, TenThousandRandomClusters) {
+  EXPECT_EQ(ocular::test::run_random_clusters(10000, 3000), 60000u) << "every case sound, none refused";
+}

@@ -49,7 +49,8 @@ inline void random_cluster(int seed, std::vector<Vec3d>& c, std::vector<double>&
 
 // Seeds 0 .. seeds - 1 at probes 1 - 8 A: never refused, always sound; every grid_every-th case
 // also against the grid integration of the volume (40^3 points: within 2 %).
-inline void run_random_clusters(int seeds, size_t grid_every) {
+// Returns the number of cases that gave a sound surface.
+inline size_t run_random_clusters(int seeds, size_t grid_every) {
   size_t cases = 0, flagged = 0;
   std::vector<Vec3d> c;
   std::vector<double> r;
@@ -62,7 +63,7 @@ inline void run_random_clusters(int seeds, size_t grid_every) {
         s = ses_area(c, r, p);
       } catch (const std::exception& e) {
         ADD_FAILURE() << what << ": " << e.what();
-        continue;
+        return cases;
       }
       expect_sound(s, what);
       flagged += s.clipped_probes;
@@ -71,10 +72,11 @@ inline void run_random_clusters(int seeds, size_t grid_every) {
         EXPECT_NEAR(s.volume_A3, b.volume(40), 2e-2 * s.volume_A3) << what;
       }
       ++cases;
-      if (::testing::Test::HasFailure()) return;
+      if (::testing::Test::HasFailure()) return cases;
     }
   }
   std::printf("%zu cases, 0 refused, %zu concave patches integrated\n", cases, flagged);
+  return cases;
 }
 
 }  // namespace ocular::test

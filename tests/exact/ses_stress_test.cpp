@@ -88,7 +88,9 @@ TEST(SesStress, BuriedSmallAtomGivesNoPhantomSaddle) {
   }
 }
 
-TEST(SesStress, RandomClusters) { ocular::test::run_random_clusters(500, 400); }
+TEST(SesStress, RandomClusters) {
+  EXPECT_EQ(ocular::test::run_random_clusters(500, 400), 3000u) << "every case sound, none refused";
+}
 
 TEST(SesStress, ProtonatedCrambinProbeSweep) {
   // Crambin with its hydrogens (PyMOL h_add; scenes/structures/PROVENANCE.md), probes 0.5 to
