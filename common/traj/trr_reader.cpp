@@ -39,17 +39,9 @@ using HeaderResult = XdrHeaderResult;
 HeaderResult parse_header(const unsigned char* p, size_t n, uint64_t offset, uint64_t left, int64_t natoms_expected,
                           TrrHeader* h) {
   HeaderResult r;
-  auto truncated = [&](uint64_t needed) {
-    r.status = HeaderStatus::Truncated;
-    r.at = offset;
-    r.needed = needed;
-    return r;
-  };
+  auto truncated = [&](uint64_t needed) { return HeaderResult::truncated(offset, needed); };
   auto damaged = [&](uint64_t pos, std::string what) {
-    r.status = HeaderStatus::Damaged;
-    r.at = offset + pos;
-    r.what = std::move(what);
-    return r;
+    return HeaderResult::damaged(offset + pos, std::move(what));
   };
   if (n < 4) return truncated(4);
   const int32_t magic = xdr_load_i32(p);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ocular {
@@ -123,6 +124,12 @@ struct XdrHeaderResult {
   uint64_t at = 0;      // file byte of the problem
   std::string what;     // damaged: what is wrong
   uint64_t needed = 0;  // truncated: the bytes the frame needs from its start
+  static XdrHeaderResult truncated(uint64_t at, uint64_t needed) {
+    return {XdrHeaderStatus::Truncated, at, {}, needed};
+  }
+  static XdrHeaderResult damaged(uint64_t at, std::string what) {
+    return {XdrHeaderStatus::Damaged, at, std::move(what), 0};
+  }
 };
 
 // The end of an index walk at frame `complete_frames` (at `frame_offset`), whose header is

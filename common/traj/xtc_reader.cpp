@@ -74,18 +74,8 @@ using HeaderResult = XdrHeaderResult;
 // `left` = bytes from `offset` to the end of the file.
 HeaderResult parse_framing(const unsigned char* p, size_t n, uint64_t offset, uint64_t left, XtcHeader* h) {
   HeaderResult r;
-  auto truncated = [&](uint64_t needed) {
-    r.status = HeaderStatus::Truncated;
-    r.at = offset;
-    r.needed = needed;
-    return r;
-  };
-  auto damaged = [&](uint64_t at, std::string what) {
-    r.status = HeaderStatus::Damaged;
-    r.at = at;
-    r.what = std::move(what);
-    return r;
-  };
+  auto truncated = [&](uint64_t needed) { return HeaderResult::truncated(offset, needed); };
+  auto damaged = [&](uint64_t at, std::string what) { return HeaderResult::damaged(at, std::move(what)); };
   if (n < 4) return truncated(kHeaderBytes);
   const int32_t magic = xdr_load_i32(p);
   if (magic == kXtcMagic2023)

@@ -24,6 +24,7 @@
 #include "common/traj/xdr_reader.h"
 #include "common/traj/xtc_reader.h"
 #include "tests/support/test_paths.h"
+#include "tests/traj/xdr_oracle_script.h"
 #include "tests/traj/xdr_test_support.h"
 
 namespace ocular {
@@ -91,64 +92,8 @@ TrrFrame make_frame(int natoms, int k, bool dbl) {
 
 // ---- the Python oracles (as in xtc_reader_test.cpp) ----
 
-const char* kOracle = R"PY(
-import json, sys, warnings
-warnings.filterwarnings("ignore")
-import numpy as np
-
-def read(module, path, out):
-    frames, pos = [], []
-    if module == "mda":
-        from MDAnalysis.coordinates.TRR import TRRReader
-        r = TRRReader(path)
-        natoms = r.n_atoms
-        for ts in r:
-            pos.append(np.asarray(ts.positions, dtype=np.float64))
-            box = ts.triclinic_dimensions
-            frames.append({"time": float(ts.time), "step": int(ts.data.get("step", -1)),
-                           "box": None if box is None else np.asarray(box, dtype=np.float64).ravel().tolist()})
-    else:
-        import mdtraj.formats as mf
-        got = mf.TRRTrajectoryFile(path).read()
-        xyz, time, step, box = got[0], got[1], got[2], got[3]
-        natoms = xyz.shape[1]
-        for k in range(xyz.shape[0]):
-            pos.append(np.asarray(xyz[k], dtype=np.float64) * 10.0)
-            b = None if box is None else (np.asarray(box[k], dtype=np.float64) * 10.0).ravel().tolist()
-            if b is not None and not any(b):
-                b = None
-            frames.append({"time": float(time[k]), "step": int(step[k]), "box": b})
-    with open(out + ".bin", "wb") as fb:
-        for p in pos:
-            fb.write(np.ascontiguousarray(p, dtype="<f8").tobytes())
-    with open(out + ".json", "w") as fj:
-        json.dump({"atoms": int(natoms), "frames": frames}, fj)
-
-def xtc_to_trr(src, dst, box_A):
-    # The XTC's positions and time, a box (none if box_A is 0) and random velocities.
-    import MDAnalysis as mda
-    from MDAnalysis.coordinates.XTC import XTCReader
-    from MDAnalysis.coordinates.TRR import TRRWriter
-    r = XTCReader(src)
-    rng = np.random.default_rng(1)
-    u = mda.Universe.empty(r.n_atoms, trajectory=True, velocities=True)
-    with TRRWriter(dst, r.n_atoms) as w:
-        for ts in r:
-            u.atoms.positions = ts.positions
-            u.atoms.velocities = rng.normal(0, 1, (r.n_atoms, 3)).astype(np.float32)
-            u.trajectory.ts.dimensions = [box_A, box_A * 1.1, box_A * 1.2, 80, 85, 95] if box_A > 0 else None
-            u.trajectory.ts.time = ts.time
-            u.trajectory.ts.data["step"] = ts.data["step"]
-            w.write(u.atoms)
-
-# read MODULE PATH OUT [MODULE PATH OUT ...] (one process: importing MDAnalysis takes a second)
-cmd = sys.argv[1]
-if cmd == "read":
-    for i in range(2, len(sys.argv), 3):
-        read(sys.argv[i], sys.argv[i + 1], sys.argv[i + 2])
-elif cmd == "xtc_to_trr":
-    xtc_to_trr(sys.argv[2], sys.argv[3], float(sys.argv[4]))
-)PY";
+// The script: tests/traj/xdr_oracle_script.h (shared with the XTC tests).
+const char* const kOracle = xdr_test::kXdrOracle;
 
 
 std::string run_oracle(const std::string& args) { return xdr_test::run_python_script("trr_oracle", kOracle, args); }
