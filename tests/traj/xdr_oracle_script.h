@@ -2,6 +2,13 @@
 // OUT.json + OUT.bin; MDAnalysis writes random XTCs and rewrites an XTC as TRR), run with
 // xdr_test::run_python_script.
 #pragma once
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "tests/traj/xdr_test_support.h"
 
 namespace ocular::xdr_test {
 
@@ -94,5 +101,30 @@ elif cmd == "write_random":
 elif cmd == "xtc_to_trr":
     xtc_to_trr(sys.argv[2], sys.argv[3], float(sys.argv[4]))
 )PY";
+
+// Reads `path` with each of `modules` ("mda", "mdtraj") that imports, all in one python
+// process, from a copy in a scratch folder `tag` (MDAnalysis writes an offsets file beside
+// what it reads); `*dir` gets the folder, where MODULE.json and MODULE.bin are left. Returns
+// the modules used: none if none imports, or if the script failed (a test failure).
+inline std::vector<std::string> read_with_oracles(const std::string& path, const std::vector<std::string>& modules,
+                                                  const std::string& tag, std::string* dir) {
+  *dir = scratch_dir(tag);
+  const std::string copy = *dir + "/" + std::filesystem::path(path).filename().string();
+  std::filesystem::copy_file(path, copy);
+  std::string args = "read";
+  std::vector<std::string> used;
+  for (const std::string& m : modules) {
+    if (!have_module(m == "mda" ? "MDAnalysis" : m)) continue;
+    used.push_back(m);
+    args += " " + m + " '" + copy + "' '" + *dir + "/" + m + "'";
+  }
+  if (used.empty()) return used;
+  const std::string err = run_python_script(tag, kXdrOracle, args);
+  if (!err.empty()) {
+    ADD_FAILURE() << "the oracles could not read " << path << ": " << err;
+    return {};
+  }
+  return used;
+}
 
 }  // namespace ocular::xdr_test

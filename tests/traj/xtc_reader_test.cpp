@@ -169,24 +169,11 @@ void compare(const Oracle& o, const std::string& module, const std::string& path
               o.frames.size(), o.atoms, worst);
 }
 
-// `path` against each of `modules` ("mda", "mdtraj") that imports, all read by one python
-// process from a copy (MDAnalysis writes an offsets file beside what it reads). The box
-// tolerance: MDAnalysis' box goes through lengths and angles (1e-3 A), mdtraj's does not.
+// `path` against each of `modules` ("mda", "mdtraj") that imports (xdr_test::read_with_oracles).
+// The box tolerance: MDAnalysis' box goes through lengths and angles (1e-3 A), mdtraj's does not.
 void compare_with_oracles(const std::string& path, const std::vector<std::string>& modules) {
-  const std::string dir = scratch_dir("xtc_oracle_read");
-  const std::string copy = dir + "/" + std::filesystem::path(path).filename().string();
-  std::filesystem::copy_file(path, copy);
-  std::string args = "read";
-  std::vector<std::string> used;
-  for (const std::string& m : modules) {
-    if (!xdr_test::have_module(m == "mda" ? "MDAnalysis" : m)) continue;
-    used.push_back(m);
-    args += " " + m + " '" + copy + "' '" + dir + "/" + m + "'";
-  }
-  if (used.empty()) return;
-  const std::string err = run_oracle(args);
-  ASSERT_EQ(err, "") << "the oracles could not read " << path;
-  for (const std::string& m : used) compare(load_oracle(dir + "/" + m), m, path, m == "mda" ? 1e-3 : 1e-4);
+  std::string dir;
+  for (const std::string& m : xdr_test::read_with_oracles(path, modules, "xtc_oracle_read", &dir)) compare(load_oracle(dir + "/" + m), m, path, m == "mda" ? 1e-3 : 1e-4);
 }
 
 #define SKIP_WITHOUT_FILE(path)                                                 \
