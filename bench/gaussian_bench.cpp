@@ -359,6 +359,7 @@ void bench_image(const Options& o, bool have_cl) {
         Scene flat = scene;
         flat.ao.method = AoMethod::None;
         backend->render(g, cam, flat, flat.render, &warm);
+        backend->clear_kept();  // the measured frame builds its mesh
         const auto t0 = Clock::now();
         const Frame test = backend->render(g, cam, flat, flat.render, &st);
         const double wall = seconds_since(t0);

@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
         std::vector<double> up, vol, geo, ao, sh, rb, tot;
         rt::RtStats st;
         for (int f = 0; f < frames; ++f) {
+          backend.clear_kept();  // every frame builds its AO volume (new coordinates, as in a trajectory)
           backend.render(g, cam, scene, scene.render, &st);
           up.push_back(st.upload_s); vol.push_back(st.ao_volume_s); geo.push_back(st.geometry_s);
           ao.push_back(st.ao_pass_s); sh.push_back(st.shade_s); rb.push_back(st.readback_s); tot.push_back(st.total_s);

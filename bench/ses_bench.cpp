@@ -245,8 +245,11 @@ int main(int argc, char** argv) {
           rt::Backend backend;
           rt::RtStats st;
           backend.render(g, cam, sc, sc.render, &st);
+          backend.clear_kept();  // a frame that builds its SES, as every frame of a trajectory does
           backend.render(g, cam, sc, sc.render, &st);
           j["rt_frame_s"] = st.total_s;
+          backend.render(g, cam, sc, sc.render, &st);  // the same atoms again: the SES is kept
+          j["rt_kept_frame_s"] = st.total_s;
           j["rt_gl_renderer"] = st.gl_renderer;
         } catch (const std::exception& e) {
           j["rt_note"] = e.what();

@@ -231,6 +231,8 @@ void print_ref_stats(const ref::Stats& rs) {
                rs.bvh_build_s, rs.render_seconds, rs.passes, (unsigned long long)rs.samples,
                (unsigned long long)rs.primary_rays, (unsigned long long)rs.ao_rays,
                rs.render_seconds > 0 ? (rs.primary_rays + rs.ao_rays) / rs.render_seconds * 1e-6 : 0.0);
+  if (rs.ses_reused > 0)
+    std::fprintf(stderr, "ocular: stats: kept from the previous frame (input unchanged): %zu SES\n", rs.ses_reused);
 }
 
 #if OCULAR_WITH_RT
@@ -244,6 +246,11 @@ void print_rt_stats(const rt::Stats& st) {
     std::fprintf(stderr, "ocular: stats: SES Contour-Buildup (OpenCL) %.4f s; %zu convex, %zu saddle, %zu "
                          "concave patches\n",
                  st.ses_build_s, st.ses_convex, st.ses_tori, st.ses_probes);
+  if (st.gaussian_reused + st.ses_reused > 0 || st.ao_volume_reused)
+    std::fprintf(stderr, "ocular: stats: kept from the previous frame (input unchanged): %zu Gaussian mesh%s, %zu SES, "
+                         "AO volume %s\n",
+                 st.gaussian_reused, st.gaussian_reused == 1 ? "" : "es", st.ses_reused,
+                 st.ao_volume_reused ? "yes" : "no");
 }
 #endif
 

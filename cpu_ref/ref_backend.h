@@ -21,6 +21,7 @@ namespace ocular::ref {
 struct Stats : ReferenceStats {
   double bvh_build_s = 0;  // lowering the geometry into Embree (BVH build)
   size_t primitives = 0;   // spheres, cylinders, Gaussian surfaces, mesh triangles, SES patches
+  size_t ses_reused = 0;   // SES kept from the previous render (input unchanged: not built again)
 };
 
 struct RenderOptions {
@@ -40,9 +41,12 @@ class Backend {
   Backend& operator=(const Backend&) = delete;
 
   // Renders `geometry` as `camera` sees it (its width x height). AO is traced when
-  // settings.ao.method is Ray and is 1 otherwise. InputError for a bad spec.
+  // settings.ao.method is Ray and is 1 otherwise. InputError for a bad spec. A solvent
+  // excluded surface whose input equals the previous render's is not built again.
   Frame render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, const RenderSpec& spec,
                Stats* stats = nullptr, const RenderOptions& options = {});
+  // Drops the surfaces render() kept: the next render builds everything.
+  void clear_kept();
 
  private:
   struct Impl;

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "common/base/error.h"
+#include "common/base/last_built.h"
 #include "gpu/compute/ao_volume_builder.h"
 #include "gpu/compute/cl_context.h"
 #include "gpu/compute/gaussian_surface_mesher.h"
@@ -23,11 +24,14 @@ struct Backend::Impl {
   std::unique_ptr<ClContext> cl;
   std::unique_ptr<AoVolumeBuilder> volume_builder;
   std::unique_ptr<GaussianSurfaceMesher> mesher;
-  AoVolume volume;
-  std::vector<GaussianSurfaceMesh> meshes;      // one per Gaussian surface, rebuilt per frame
+  // What is built per frame is kept with its exact input (common/base/last_built.h): a
+  // surface or AO volume whose input did not change since the last frame is not rebuilt.
+  LastBuilt<SceneGeometry, AoVolume> volume;     // input: the glyphs and atom proxies
+  int volume_resolution = 0;                     // of the kept volume
+  std::vector<LastBuilt<GaussianSurfacePrim, GaussianSurfaceMesh>> meshes;  // one per Gaussian surface
   std::vector<std::vector<int32_t>> proxy_index; // per mesh vertex: its atom's AO proxy
   std::unique_ptr<SesContourBuildupCl> ses_builder;
-  std::vector<SesPatchBuffers> ses_patches;      // one per SES, rebuilt per frame
+  std::vector<LastBuilt<std::pair<SesSurfacePrim, Vec3d>, SesPatchBuffers>> ses_patches;  // one per SES
   SceneGeometry ao_geometry;                     // glyphs + Gaussian and SES atoms as spheres (object AO)
 
   void ensure_cl() {
@@ -67,6 +71,12 @@ void add_ses_proxies(const SceneGeometry& g, SceneGeometry* out, std::vector<Pri
 Backend::Backend() : impl_(std::make_unique<Impl>()) {}
 Backend::~Backend() = default;
 
+void Backend::clear_kept() {
+  impl_->volume.clear();
+  impl_->meshes.clear();
+  impl_->ses_patches.clear();
+}
+
 AoMethod realtime_ao_method(AoMethod m) { return m == AoMethod::Ray ? AoMethod::Object : m; }
 
 Frame Backend::render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, const RenderSpec&,
@@ -81,6 +91,8 @@ Frame Backend::render(const SceneGeometry& geometry, const Camera& camera, const
   // renderer draws the triangles as they come; vertices are not welded).
   RtMeshInput mesh_input;
   double density_s = 0, mc_s = 0;
+  size_t gaussian_reused = 0, ses_reused = 0;
+  bool volume_reused = false;
   const bool surfaces = !geometry.gaussian_surfaces.empty();
   if (surfaces) {
     I.ensure_cl();
@@ -92,19 +104,24 @@ Frame Backend::render(const SceneGeometry& geometry, const Camera& camera, const
     int32_t proxy_base = 0;
     for (size_t k = 0; k < geometry.gaussian_surfaces.size(); ++k) {
       const GaussianSurfacePrim& s = geometry.gaussian_surfaces[k];
-      I.meshes[k] = I.mesher->build(s, mo);
-      density_s += I.meshes[k].stats.density_s;
-      mc_s += I.meshes[k].stats.mc_s;
+      bool reused = false;
+      const GaussianSurfaceMesh& m = I.meshes[k].get(s, [&] { return I.mesher->build(s, mo); }, &reused);
+      if (reused) {
+        ++gaussian_reused;
+      } else {
+        density_s += m.stats.density_s;
+        mc_s += m.stats.mc_s;
+      }
       std::vector<int32_t>& px = I.proxy_index[k];
-      px = I.meshes[k].atom_index;
+      px = m.atom_index;
       for (int32_t& v : px) v = v >= 0 ? v + proxy_base : -1;
       proxy_base += int32_t(s.atoms.size());
-      mesh_input.meshes.push_back({&I.meshes[k].mesh, &px});
+      mesh_input.meshes.push_back({&m.mesh, &px});
     }
     add_gaussian_proxies(geometry, nullptr, &mesh_input.proxies);
   }
-  // Solvent excluded surfaces: OpenCL Contour-Buildup per frame, patches relative to the
-  // local origin the renderer's view uses (the same bounds give the same origin).
+  // Solvent excluded surfaces: OpenCL Contour-Buildup, patches relative to the local
+  // origin the renderer's view uses (the same bounds give the same origin).
   double ses_build_s = 0;
   const bool ses = !geometry.ses_surfaces.empty();
   if (ses) {
@@ -113,14 +130,17 @@ Frame Backend::render(const SceneGeometry& geometry, const Camera& camera, const
     const Vec3d local_origin = make_rt_view(camera, geometry.bounds()).local_origin;
     I.ses_patches.resize(geometry.ses_surfaces.size());
     const auto ts = std::chrono::steady_clock::now();
-    for (size_t k = 0; k < geometry.ses_surfaces.size(); ++k)
-      I.ses_patches[k] = I.ses_builder->build(geometry.ses_surfaces[k], local_origin);
-    ses_build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
     int32_t proxy_base = int32_t(mesh_input.proxies.size());
     for (size_t k = 0; k < geometry.ses_surfaces.size(); ++k) {
-      mesh_input.ses.push_back({&I.ses_patches[k], local_origin, proxy_base});
-      proxy_base += int32_t(geometry.ses_surfaces[k].atoms.size());
+      const SesSurfacePrim& s = geometry.ses_surfaces[k];
+      bool reused = false;
+      const SesPatchBuffers& b =
+          I.ses_patches[k].get({s, local_origin}, [&] { return I.ses_builder->build(s, local_origin); }, &reused);
+      ses_reused += reused;
+      mesh_input.ses.push_back({&b, local_origin, proxy_base});
+      proxy_base += int32_t(s.atoms.size());
     }
+    ses_build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
     add_ses_proxies(geometry, nullptr, &mesh_input.proxies);
   }
   double volume_s = 0;
@@ -130,7 +150,10 @@ Frame Backend::render(const SceneGeometry& geometry, const Camera& camera, const
     if (!I.volume_builder) I.volume_builder = std::make_unique<AoVolumeBuilder>(*I.cl);
     AoVolumeParams p;
     p.resolution = settings.ao.volume_resolution;
+    if (p.resolution != I.volume_resolution) I.volume.clear();
+    I.volume_resolution = p.resolution;
     const auto tv = std::chrono::steady_clock::now();
+    const SceneGeometry* input = &geometry;
     if (surfaces || ses) {
       I.ao_geometry.spheres = geometry.spheres;
       I.ao_geometry.cylinders = geometry.cylinders;
@@ -139,17 +162,18 @@ Frame Backend::render(const SceneGeometry& geometry, const Camera& camera, const
       std::vector<PrimitiveVolume> unused;
       add_gaussian_proxies(geometry, &I.ao_geometry, &unused);
       add_ses_proxies(geometry, &I.ao_geometry, &unused);
-      I.volume_builder->build(I.ao_geometry, p, &I.volume);
-    } else {
-      I.volume_builder->build(geometry, p, &I.volume);
+      input = &I.ao_geometry;
     }
+    volume = &I.volume.get(*input, [&] { return I.volume_builder->build(*input, p); }, &volume_reused);
     volume_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();
-    volume = &I.volume;
   }
   if (stats) {
     stats->density_s = density_s;
     stats->mc_s = mc_s;
     stats->ses_build_s = ses_build_s;
+    stats->gaussian_reused = gaussian_reused;
+    stats->ses_reused = ses_reused;
+    stats->ao_volume_reused = volume_reused;
   }
   Frame f = I.gl.render(geometry, camera, settings, method, volume, surfaces || ses ? &mesh_input : nullptr, stats);
   if (stats) {
@@ -160,16 +184,16 @@ Frame Backend::render(const SceneGeometry& geometry, const Camera& camera, const
   if (impl_->cl) f.metadata["ocular:cl_device"] = impl_->cl->describe();
   if (surfaces) {
     size_t tris = 0;
-    for (const GaussianSurfaceMesh& m : I.meshes) tris += m.mesh.triangle_count();
+    for (const RtMeshInput::Item& m : mesh_input.meshes) tris += m.mesh->triangle_count();
     f.metadata["ocular:gaussian_surface"] =
         "rt: OpenCL density + marching cubes, " + std::to_string(tris) + " triangles, H=" +
         std::to_string(geometry.gaussian_surfaces[0].grid_spacing_A) + "A";
   }
   if (ses) {
     size_t tori = 0, probes = 0;
-    for (const SesPatchBuffers& b : I.ses_patches) {
-      tori += b.tori.size();
-      probes += b.probes.size();
+    for (const RtMeshInput::SesItem& b : mesh_input.ses) {
+      tori += b.patches->tori.size();
+      probes += b.patches->probes.size();
     }
     f.metadata["ocular:ses_surface"] =
         "rt: OpenCL Contour-Buildup + GLSL ray casting (float), " + std::to_string(tori) + " saddle arcs, " +

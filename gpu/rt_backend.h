@@ -30,8 +30,13 @@ class Backend {
   // The AO method is settings.ao.method: Object, Screen, Darkening or None (Ray is the
   // reference's: InputError; realtime_ao_method maps it). `spec` is the same RenderSpec
   // the reference takes; rt renders one frame and uses none of its fields yet.
+  // A Gaussian mesh, SES patch set or AO volume whose input (atoms, parameters, and for the
+  // SES the view's local origin) equals the previous frame's is kept, not rebuilt
+  // (Stats::gaussian_reused, ses_reused, ao_volume_reused say which).
   Frame render(const SceneGeometry& geometry, const Camera& camera, const Scene& settings, const RenderSpec& spec,
                Stats* stats = nullptr);
+  // Drops what render() kept: the next frame builds everything (benchmarks of the build).
+  void clear_kept();
 
  private:
   struct Impl;

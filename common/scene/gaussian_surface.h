@@ -27,6 +27,10 @@ struct GaussianAtom {
   double alpha_A;   // Gaussian width (A), > 0
   Rgb color;        // linear albedo
   int32_t atom_id;  // global atom index
+
+  bool operator==(const GaussianAtom& o) const {
+    return center == o.center && alpha_A == o.alpha_A && color == o.color && atom_id == o.atom_id;
+  }
 };
 
 struct GaussianSurfacePrim {
@@ -34,6 +38,12 @@ struct GaussianSurfacePrim {
   double isovalue = 0.5;        // > 0
   double grid_spacing_A = 1.0;  // H of the grid methods (rt marching cubes, ref VDB mesh)
   double cutoff_sigmas = 4.0;   // truncation radius in units of alpha_i
+
+  // Exact equality (common/base/last_built.h: an unchanged surface is not rebuilt).
+  bool operator==(const GaussianSurfacePrim& o) const {
+    return isovalue == o.isovalue && grid_spacing_A == o.grid_spacing_A && cutoff_sigmas == o.cutoff_sigmas &&
+           atoms == o.atoms;
+  }
 
   // The union of the atoms' cutoff spheres (the truncated D is 0 outside it).
   Bounds3d bounds() const;

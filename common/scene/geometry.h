@@ -16,6 +16,10 @@ struct SpherePrim {
   double radius;     // Angstrom
   Rgb color;         // linear albedo
   int32_t atom_id;   // global atom index (>= 0)
+
+  bool operator==(const SpherePrim& o) const {
+    return center == o.center && radius == o.radius && color == o.color && atom_id == o.atom_id;
+  }
 };
 
 // A finite cylinder from p0 to p1. An end with cap == false is open: the stick
@@ -26,6 +30,11 @@ struct CylinderPrim {
   Rgb color;
   int32_t atom_id;
   bool cap0 = false, cap1 = false;
+
+  bool operator==(const CylinderPrim& o) const {
+    return p0 == o.p0 && p1 == o.p1 && radius == o.radius && color == o.color && atom_id == o.atom_id &&
+           cap0 == o.cap0 && cap1 == o.cap1;
+  }
 };
 
 struct SceneGeometry {
@@ -34,6 +43,11 @@ struct SceneGeometry {
   std::vector<GaussianSurfacePrim> gaussian_surfaces;  // one per "gaussian" representation
   std::vector<SesSurfacePrim> ses_surfaces;            // one per "ses" representation
 
+  // Exact equality (common/base/last_built.h).
+  bool operator==(const SceneGeometry& o) const {
+    return spheres == o.spheres && cylinders == o.cylinders && gaussian_surfaces == o.gaussian_surfaces &&
+           ses_surfaces == o.ses_surfaces;
+  }
   bool empty() const {
     return spheres.empty() && cylinders.empty() && gaussian_surfaces.empty() && ses_surfaces.empty();
   }

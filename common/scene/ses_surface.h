@@ -22,11 +22,18 @@ struct SesAtom {
   double radius_A;  // van der Waals radius (times the representation's radius_scale), > 0
   Rgb color;        // linear albedo
   int32_t atom_id;  // global atom index
+
+  bool operator==(const SesAtom& o) const {
+    return center == o.center && radius_A == o.radius_A && color == o.color && atom_id == o.atom_id;
+  }
 };
 
 struct SesSurfacePrim {
   std::vector<SesAtom> atoms;
   double probe_A = 1.4;  // probe radius, >= 0 (0: the van der Waals surface)
+
+  // Exact equality (common/base/last_built.h: an unchanged surface is not rebuilt).
+  bool operator==(const SesSurfacePrim& o) const { return probe_A == o.probe_A && atoms == o.atoms; }
 
   // The union of the atoms' SAS spheres (radius + probe): the SES lies inside it.
   Bounds3d bounds() const {

@@ -79,7 +79,7 @@ EmbreeDevice::~EmbreeDevice() {
 }
 
 EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geometry,
-                         const std::vector<TriangleMesh>& meshes) {
+                         const std::vector<TriangleMesh>& meshes, SesPatchCache* ses_cache) {
   auto t0 = std::chrono::steady_clock::now();
   Bounds3d b = geometry.bounds();
   for (const TriangleMesh& m : meshes)
@@ -150,8 +150,13 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geomet
     gaussian_geom_ = rtcAttachGeometry(scene_, g);
     rtcReleaseGeometry(g);
   }
-  for (const SesSurfacePrim& ss : geometry.ses_surfaces) {
-    auto sg = std::make_unique<SesPatchGeometry>(ss, shift_);
+  if (ses_cache) ses_cache->resize(geometry.ses_surfaces.size());
+  for (size_t i = 0; i < geometry.ses_surfaces.size(); ++i) {
+    const SesSurfacePrim& ss = geometry.ses_surfaces[i];
+    auto build = [&] { return std::shared_ptr<const SesPatchGeometry>(std::make_shared<SesPatchGeometry>(ss, shift_)); };
+    bool reused = false;
+    std::shared_ptr<const SesPatchGeometry> sg = ses_cache ? (*ses_cache)[i].get({ss, shift_}, build, &reused) : build();
+    ses_reused_ += reused;
     for (size_t k = 0; k < sg->primitive_count(); ++k) ses_prims_.push_back({uint32_t(ses_.size()), uint32_t(k)});
     ses_.push_back(std::move(sg));
   }

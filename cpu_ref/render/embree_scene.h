@@ -18,6 +18,7 @@
 #include <memory>
 #include <vector>
 
+#include "common/base/last_built.h"
 #include "common/render/camera.h"
 #include "common/base/triangle_mesh.h"
 #include "common/scene/geometry.h"
@@ -40,6 +41,13 @@ class EmbreeDevice {
   RTCDevice device_ = nullptr;
 };
 
+// Solvent excluded surfaces kept from one scene to the next (ref::Backend holds it; entry k
+// for the scene's SES k): a surface whose atoms, probe and the scene's origin shift did not
+// change is not built again (Contour-Buildup and the concave clip detection are most of
+// what building an SES scene costs).
+using SesPatchCache =
+    std::vector<LastBuilt<std::pair<SesSurfacePrim, Vec3d>, std::shared_ptr<const SesPatchGeometry>>>;
+
 struct SurfaceHit {
   double t = 0;            // distance along the (unit) ray direction
   Vec3d position;          // world space
@@ -51,7 +59,9 @@ struct SurfaceHit {
 class EmbreeScene {
  public:
   // `meshes`: explicit triangle meshes drawn with the geometry (ref::RenderOptions::meshes).
-  EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geometry, const std::vector<TriangleMesh>& meshes = {});
+  // `ses_cache`: where the solvent excluded surfaces are looked up and kept (none: built).
+  EmbreeScene(const EmbreeDevice& device, const SceneGeometry& geometry, const std::vector<TriangleMesh>& meshes = {},
+              SesPatchCache* ses_cache = nullptr);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
@@ -66,6 +76,7 @@ class EmbreeScene {
   double ray_epsilon(const Vec3d& p) const;
 
   double build_seconds() const { return build_seconds_; }
+  size_t ses_reused() const { return ses_reused_; }  // surfaces taken from the cache
   const Vec3d& origin_shift() const { return shift_; }
   // Spheres, cylinders and Gaussian surfaces (one each).
   size_t primitive_count() const {
@@ -108,7 +119,8 @@ class EmbreeScene {
   std::vector<int32_t> sphere_id_, cylinder_id_;
   std::vector<std::unique_ptr<GaussianImplicit>> gaussians_;  // non-empty surfaces, local frame
   std::vector<LocalMesh> meshes_;
-  std::vector<std::unique_ptr<SesPatchGeometry>> ses_;  // one per surface, local frame
+  std::vector<std::shared_ptr<const SesPatchGeometry>> ses_;  // one per surface, local frame
+  size_t ses_reused_ = 0;
   struct SesPrim { uint32_t surface, prim; };
   std::vector<SesPrim> ses_prims_;
   double build_seconds_ = 0;

@@ -20,6 +20,10 @@ struct RtStats {
   size_t ses_convex = 0;     // SES pass: convex patches (non-buried atoms), saddle arcs (tori), fixed probes
   size_t ses_tori = 0;
   size_t ses_probes = 0;
+  // Kept from the previous frame because their input did not change (common/base/last_built.h).
+  size_t gaussian_reused = 0;    // Gaussian meshes
+  size_t ses_reused = 0;         // SES patch sets
+  bool ao_volume_reused = false; // the object-space AO volume
   double total_s = 0;
   std::string gl_renderer;   // GL_RENDERER string
   std::string cl_device;     // OpenCL device (object-space AO only)

@@ -232,6 +232,9 @@ Frame RtRenderer::render(const SceneGeometry& geometry, const Camera& camera, co
     st.density_s = stats_out->density_s;
     st.mc_s = stats_out->mc_s;
     st.ses_build_s = stats_out->ses_build_s;
+    st.gaussian_reused = stats_out->gaussian_reused;
+    st.ses_reused = stats_out->ses_reused;
+    st.ao_volume_reused = stats_out->ao_volume_reused;
     *stats_out = st;
   }
   return frame;

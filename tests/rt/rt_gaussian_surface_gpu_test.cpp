@@ -72,6 +72,7 @@ TEST(RtGaussianSurfaceGpu, SingleAtomMatchesTheSphereOfItsRadius) {
       Scene s = settings(160, 120);
       for (AoMethod m : {AoMethod::None, AoMethod::Object, AoMethod::Screen}) {
         rt::RtStats st;
+        backend().clear_kept();  // the mesh is built for this frame, not kept from the last
         const Frame mesh = backend().render(p.surface, cam, test::with_ao(s, m), s.render, &st);
         const Frame glyph = backend().render(p.sphere, cam, test::with_ao(s, m), s.render);
         EXPECT_GT(st.mesh_triangles, 1000u);

@@ -753,10 +753,13 @@ TEST(RtSesPassGpu, BackendBuildsThePatchesWithOpenCl) {
     const Frame want = render_buffers(surf, cpu_patches, view_origin(surf, c.cam), c.cam, &cpu_st);
     for (AoMethod m : {AoMethod::None, AoMethod::Object, AoMethod::Screen, AoMethod::Darkening}) {
       rt::RtStats st;
+      backend.clear_kept();  // each frame builds its SES (as over a trajectory)
       Frame got = backend.render(*c.g, c.cam, test::with_ao(s, m), s.render, &st);
       double best_total = st.total_s, best_geometry = st.geometry_s, best_build = st.ses_build_s;
       for (int k = 0; k < 2; ++k) {  // steady state: the best of a few frames
+        backend.clear_kept();
         got = backend.render(*c.g, c.cam, test::with_ao(s, m), s.render, &st);
+        EXPECT_EQ(st.ses_reused, 0u);
         best_total = std::min(best_total, st.total_s);
         best_geometry = std::min(best_geometry, st.geometry_s);
         best_build = std::min(best_build, st.ses_build_s);
