@@ -7,6 +7,7 @@
 #include "common/base/error.h"
 #include "common/chem/selection.h"
 #include "common/traj/frame_range.h"
+#include "common/traj/read_ahead_reader.h"
 #include "common/traj/superposition.h"
 
 namespace ocular::cli {
@@ -25,6 +26,19 @@ TrajectoryFrames::TrajectoryFrames(const std::string& trajectory_path, const std
   if (!reader_->warning().empty() && mpi_rank_from_environment() == 0)
     std::fprintf(stderr, "ocular: warning: %s: %s\n", trajectory_path.c_str(), reader_->warning().c_str());
   frames_ = frames_in(parse_frame_range(frames_spec, "--frames"), reader_->frame_count(), "--frames");
+  // Read ahead (common/traj/read_ahead_reader.h): the frames of the range and their smoothing
+  // windows, a few frames in advance on a background thread, except under MPI, where the
+  // next frame a rank gets is not known (then a cache only, for the windows).
+  {
+    const size_t half = processing.smooth / 2, count = reader_->frame_count();
+    std::vector<size_t> plan;
+    for (size_t k : frames_)
+      for (size_t j = k >= half ? k - half : 0; j <= std::min(count - 1, k + half); ++j)
+        if (plan.empty() || j > plan.back()) plan.push_back(j);
+    const size_t ahead = under_mpi() ? 0 : kReadAheadFrames;
+    const size_t capacity = read_ahead_capacity(reader_->atom_count(), ahead + processing.smooth + 1);
+    reader_ = std::make_unique<ReadAheadReader>(std::move(reader_), std::move(plan), capacity, ahead);
+  }
   const std::vector<uint8_t> mask = evaluate_selection(topology, fit_selection);
   for (size_t i = 0; i < mask.size(); ++i)
     if (mask[i]) fit_atoms_.push_back(uint32_t(i));

@@ -2,6 +2,7 @@
 // the trajectory opened and checked against the topology, the frames of the range, and
 // each frame's coordinates put into a copy of the topology, with the RMSD of the fit
 // selection after superposition onto the trajectory's frame 0 (common/traj/superposition.h).
+// The frames of the range are read ahead on a background thread into a bounded cache.
 #pragma once
 #include <cstddef>
 #include <memory>
@@ -26,6 +27,9 @@ struct FrameProcessing {
 
 class TrajectoryFrames {
  public:
+  // Frames read in advance of the one being processed (common/traj/read_ahead_reader.h).
+  static constexpr size_t kReadAheadFrames = 4;
+
   // InputError (one line naming the file) for an unreadable trajectory, an atom count that
   // is not the topology's, or a range outside the file. `fit_selection` picks the atoms
   // of the RMSD (none selected: no RMSD).

@@ -4,6 +4,7 @@ add_library(ocular_traj STATIC
   frame_range.cpp
   pbc_unwrap.cpp
   pdb_models_reader.cpp
+  read_ahead_reader.cpp
   superposition.cpp
   trajectory.cpp
   trajectory_format.cpp
@@ -12,4 +13,5 @@ add_library(ocular_traj STATIC
   # dcd
   dcd_reader.cpp
 )
-target_link_libraries(ocular_traj PUBLIC ocular_chem)
+find_package(Threads REQUIRED)
+target_link_libraries(ocular_traj PUBLIC ocular_chem Threads::Threads)
