@@ -36,7 +36,8 @@ if(OCULAR_WITH_RT)
   list(APPEND _render_libs ocular_rt)
 endif()
 set(_frames_sources trajectory_frames.cpp frame_distributor.cpp sibling_module.cpp)
-ocular_cli_module(render SOURCES render_command.cpp progress_bar.cpp progress_bar.h ${_frames_sources}
+ocular_cli_module(render SOURCES render_command.cpp progress_bar.cpp progress_bar.h movie_encoder.cpp movie_encoder.h
+                  ${_frames_sources}
                   LIBS ${_render_libs} ocular_traj ${CMAKE_DL_LIBS})
 ocular_cli_module(info SOURCES info_command.cpp LIBS ocular_chem)
 ocular_cli_module(compare SOURCES compare_command.cpp report_folder.cpp report_folder.h LIBS ocular_report ocular_metrics)

@@ -12,6 +12,7 @@
 
 #include "cli/cli_util.h"
 #include "cli/frame_distributor.h"
+#include "cli/movie_encoder.h"
 #include "cli/trajectory_frames.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
@@ -62,6 +63,8 @@ struct RenderArgs {
   bool unwrap = false;
   size_t smooth = 1;
   size_t interpolate = 1;       // images a frame step: N - 1 in-between images, linear in coordinates
+  std::string movie;            // with a trajectory: the images also as an MP4 (cli/movie_encoder.h)
+  double fps = 25;
 };
 
 // "out_%05d.exr" with frame 7 -> "out_00007.exr": exactly one %d conversion (flags 0 and a
@@ -407,12 +410,13 @@ int run_render(const RenderArgs& args) {
   if (!args.fit.empty()) traj.fit = args.fit;
   traj.unwrap = traj.unwrap || args.unwrap;
   if (args.smooth != 1) traj.smooth = args.smooth;
-  if (traj.path.empty() &&
-      (args.frames != ":" || !args.fit.empty() || args.unwrap || args.smooth != 1 || args.interpolate != 1))
+  if (traj.path.empty() && (args.frames != ":" || !args.fit.empty() || args.unwrap || args.smooth != 1 ||
+                            args.interpolate != 1 || !args.movie.empty()))
     throw UsageError("render", std::string(args.frames != ":"       ? "--frames"
                                            : args.unwrap            ? "--unwrap"
                                            : args.smooth != 1       ? "--smooth"
                                            : args.interpolate != 1  ? "--interpolate"
+                                           : !args.movie.empty()    ? "--movie"
                                                                     : "--fit") +
                                    " needs a TRAJECTORY after the structure (or a scene with a \"trajectory\")");
   if (traj.path.empty()) {
@@ -430,6 +434,17 @@ int run_render(const RenderArgs& args) {
     throw UsageError("render", "a trajectory needs a scene with one structure (the topology), not " +
                                    std::to_string(scene.structures.size()));
   frame_path(args.output, 0);  // the pattern is checked before anything is read
+  // The movie's name, rate and folder are checked before any frame is rendered; it is made
+  // by rank 0 once every image is written. Without ffmpeg the images are the output.
+  std::unique_ptr<MovieEncoder> movie;
+  if (!args.movie.empty() && mpi_rank_from_environment() == 0) {
+    movie = std::make_unique<MovieEncoder>(args.movie, args.fps);
+    if (!ffmpeg_available()) {
+      std::fprintf(stderr, "ocular: warning: --movie %s: ffmpeg is not installed (Debian package ffmpeg): the image "
+                           "sequence %s is the output\n", args.movie.c_str(), args.output.c_str());
+      movie.reset();
+    }
+  }
   load_scene_structures(scene);
   TrajectoryFrames tf(traj.path, traj.frames, *scene.structures[0].data, traj.fit.empty() ? "none" : traj.fit,
                       {traj.unwrap, traj.smooth});
@@ -502,6 +517,16 @@ int run_render(const RenderArgs& args) {
     }
   }
   if (dist.any(failed)) return 1;
+  if (movie) {
+    std::vector<std::string> pngs;
+    for (size_t i = 0; i < images; ++i) {
+      const size_t index = n_interp > 1 ? i : tf.frames()[i];
+      pngs.push_back(png_only ? frame_path(args.output, index) : replace_extension(frame_path(args.output, index), ".png"));
+    }
+    movie->encode(pngs);
+    if (!args.quiet)
+      std::fprintf(stderr, "ocular: wrote %s (%zu images at %g fps, H.264)\n", movie->path().c_str(), images, args.fps);
+  }
   return 0;
 }
 
@@ -524,6 +549,9 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_option("--interpolate", args->interpolate,
                   "N images a frame step (N - 1 in between, linear in the coordinates); %d is then the image index")
       ->check(CLI::Range(size_t(1), size_t(1000)));
+  cmd->add_option("--movie", args->movie,
+                  "With a trajectory: the images also as an MP4 movie (H.264 via ffmpeg, when installed)");
+  cmd->add_option("--fps", args->fps, "Frames per second of --movie [default: 25]");
   cmd->add_option("--fit", args->fit,
                   "Superpose each frame onto frame 0 on these atoms before rendering (e.g. \"name CA\")");
   cmd->add_option("-o,--output", args->output, "Output .exr (a .png preview is written beside it) or .png")

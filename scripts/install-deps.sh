@@ -13,6 +13,7 @@ PKGS=(
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libegl-dev libopengl-dev libgl-dev libgl1-mesa-dri libegl-mesa0
   tachyon freesasa pymol
+  ffmpeg
   pybind11-dev python3-dev python3-numpy
   python3-mdanalysis python3-mdtraj
   openmpi-bin libopenmpi-dev
