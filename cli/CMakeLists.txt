@@ -48,8 +48,8 @@ ocular_cli_module(area-grids COMMAND area SOURCES area_command.cpp ${_frames_sou
                   LIBS ocular_areas ocular_grids ocular_traj ${CMAKE_DL_LIBS}
                   DEFINES OCULAR_AREA_GRIDS=1)
 if(OCULAR_WITH_RT)
-  ocular_cli_module(validate SOURCES validate_command.cpp progress_bar.cpp report_folder.cpp
-                    LIBS ocular_validate ocular_report ocular_metrics)
+  ocular_cli_module(validate SOURCES validate_command.cpp progress_bar.cpp report_folder.cpp ${_frames_sources}
+                    LIBS ocular_validate ocular_report ocular_metrics ocular_traj ${CMAKE_DL_LIBS})
 endif()
 
 # Frames over MPI ranks (cli/frame_distributor.h): ocular-mpi.so, the only code that links

@@ -1,8 +1,11 @@
-// `ocular validate SCENE... [--report DIR] [--scale F] [--methods LIST] [--target-error E]
+// `ocular validate SCENE [TRAJECTORY]... [--frames A:B[:STEP]] [--report DIR] [--scale F] [--methods LIST] [--target-error E]
 //  [--max-spp N] [--seed S] [--threads T] [--fault camera-shift|ao-one]
 //  [--reference-cache DIR] [--no-areas] [--no-peer] [--peer-slices N] [--trade] [--quiet]`:
 // every scene through the validation harness (validate/scene_validation.h); a summary
 // line per scene and method on stdout; DIR/report.json and DIR/index.html when asked.
+// A scene (or structure) followed by an XTC/TRR/DCD trajectory, or a scene with a
+// "trajectory" key, is validated frame by frame: one report scene a frame ("NAME@FRAME"),
+// and the frames' summary in report.json's "trajectories" (validate/report/trajectory_summary.h).
 // Exit 5 when any "expect" bound of any scene is violated (each is named on stderr).
 #include <chrono>
 #include <ctime>
@@ -22,8 +25,12 @@
 #include "cli/report_folder.h"
 #include "common/base/interrupt_cleanup.h"
 #include "cli/progress_bar.h"
+#include "cli/trajectory_frames.h"
+#include "common/traj/trajectory_format.h"
+#include "validate/report/trajectory_summary.h"
 #include "common/base/atomic_file.h"
 #include "common/scene/default_scene.h"
+#include "common/scene/representation.h"
 #include "common/base/error.h"
 #include "common/scene/scene_json.h"
 #include "validate/report/html_report.h"
@@ -47,7 +54,23 @@ struct ValidateArgs {
   bool no_areas = false, no_peer = false, trade = false;
   int peer_slices = 100;
   bool quiet = false;
+  std::string frames = ":";  // of every trajectory (overrides the scenes')
 };
+
+// One input: a scene, validated once or, with a trajectory, once a frame.
+struct Job {
+  Scene scene;
+  std::string path, name;
+  TrajectorySpec traj;                        // path empty: no trajectory
+  std::unique_ptr<TrajectoryFrames> frames;   // opened and checked before anything is rendered
+};
+
+bool is_trajectory_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  const TrajectoryFormat f = detect_trajectory_format(path);
+  return f == TrajectoryFormat::Xtc || f == TrajectoryFormat::Trr || f == TrajectoryFormat::Dcd;
+}
 
 // A scene file, or a structure file validated with the default scene settings.
 Scene load_input(const std::string& path) {
@@ -124,22 +147,48 @@ int run_validate(const ValidateArgs& args) {
   std::optional<ReportFolder> report_folder;
   if (!args.report_dir.empty()) report_folder.emplace(args.report_dir, "--report", "report.json");
 
-  // Every scene is read and checked before anything is rendered.
-  std::vector<Scene> scenes;
-  std::vector<std::string> names;
+  // Every scene (and trajectory) is read and checked before anything is rendered.
+  std::vector<Job> jobs;
   std::set<std::string> seen;
   for (const std::string& path : args.scenes) {
-    scenes.push_back(load_input(path));
-    std::string name = default_name(path, scenes.back());
-    for (int k = 2; seen.count(name); ++k) name = default_name(path, scenes.back()) + "-" + std::to_string(k);
+    if (is_trajectory_file(path)) {
+      if (jobs.empty() || !jobs.back().traj.path.empty())
+        throw InputError(path + ": a trajectory must follow its topology (a structure file, or a scene with one "
+                                "structure)");
+      jobs.back().traj.path = path;
+      continue;
+    }
+    Job job;
+    job.scene = load_input(path);
+    job.path = path;
+    if (job.scene.trajectory) job.traj = *job.scene.trajectory;
+    std::string name = default_name(path, job.scene);
+    for (int k = 2; seen.count(name); ++k) name = default_name(path, job.scene) + "-" + std::to_string(k);
     seen.insert(name);
-    names.push_back(name);
+    job.name = name;
     bool any = opt.only_methods.empty();
-    for (AoMethod m : scenes.back().validation.ao_methods)
+    for (AoMethod m : job.scene.validation.ao_methods)
       for (AoMethod wanted : opt.only_methods) any = any || m == wanted;
     if (!any) throw InputError(path + ": none of the requested AO methods is listed by the scene (--methods " +
                                args.methods + ")");
+    jobs.push_back(std::move(job));
   }
+  bool any_trajectory = false;
+  for (Job& job : jobs) {
+    if (job.traj.path.empty()) continue;
+    any_trajectory = true;
+    if (args.frames != ":") job.traj.frames = args.frames;
+    if (job.scene.structures.size() != 1)
+      throw InputError(job.path + ": a trajectory needs a scene with one structure (the topology), not " +
+                       std::to_string(job.scene.structures.size()));
+    load_scene_structures(job.scene);
+    job.frames = std::make_unique<TrajectoryFrames>(job.traj.path, job.traj.frames, *job.scene.structures[0].data,
+                                                    job.traj.fit.empty() ? "none" : job.traj.fit,
+                                                    FrameProcessing{job.traj.unwrap, job.traj.smooth});
+  }
+  if (args.frames != ":" && !any_trajectory)
+    throw UsageError("validate", "--frames needs a TRAJECTORY after a scene or structure (or a scene with a "
+                                 "\"trajectory\")");
 
   rt::Backend rt;
   nlohmann::json report;
@@ -164,24 +213,73 @@ int run_validate(const ValidateArgs& args) {
   if (!args.quiet)
     std::printf("%-28s %-10s %-5s %8s %8s %8s %9s %9s\n", "scene", "ao_method", "pass", "ao_mae", "ao_bias", "iou",
                 "ref_s", "rt_s");
-  for (size_t i = 0; i < scenes.size(); ++i) {
-    ProgressBar bar(!args.quiet && ProgressBar::stderr_is_terminal());
-    opt.interrupter = &bar;
-    validate::SceneValidation r = validate::validate_scene(scenes[i], names[i], args.scenes[i], opt, rt);
-    bar.finish();
-    for (const auto& m : r.report["methods"]) {
+  auto print_rows = [&](const std::string& name, const nlohmann::json& r) {
+    if (args.quiet) return;
+    for (const auto& m : r["methods"]) {
       const auto& x = m["metrics"];
-      if (!args.quiet)
-        std::printf("%-28s %-10s %-5s %8s %8s %8s %9s %9s\n", names[i].c_str(),
-                    m["ao_method"].get<std::string>().c_str(), m["pass"].get<bool>() ? "yes" : "NO",
-                    number(x["ao_mae"], "%.4f").c_str(), number(x["ao_bias"], "%+.4f").c_str(),
-                    number(x["coverage_iou"], "%.5f").c_str(), number(x["time_ref_s"], "%.3f").c_str(),
-                    number(x["time_rt_s"], "%.4f").c_str());
+      std::printf("%-28s %-10s %-5s %8s %8s %8s %9s %9s\n", name.c_str(), m["ao_method"].get<std::string>().c_str(),
+                  m["pass"].get<bool>() ? "yes" : "NO", number(x["ao_mae"], "%.4f").c_str(),
+                  number(x["ao_bias"], "%+.4f").c_str(), number(x["coverage_iou"], "%.5f").c_str(),
+                  number(x["time_ref_s"], "%.3f").c_str(), number(x["time_rt_s"], "%.4f").c_str());
     }
     std::fflush(stdout);
-    for (const std::string& f : r.failures) failures.push_back(names[i] + " " + f);
-    report["scenes"].push_back(std::move(r.report));
-    pages.push_back(std::move(r.html));
+  };
+  auto run_one = [&](const Scene& scene, const std::string& name, const std::string& source) {
+    ProgressBar bar(!args.quiet && ProgressBar::stderr_is_terminal());
+    opt.interrupter = &bar;
+    validate::SceneValidation r = validate::validate_scene(scene, name, source, opt, rt);
+    bar.finish();
+    for (const std::string& f : r.failures) failures.push_back(name + " " + f);
+    return r;
+  };
+  for (Job& job : jobs) {
+    if (!job.frames) {
+      validate::SceneValidation r = run_one(job.scene, job.name, job.path);
+      print_rows(job.name, r.report);
+      report["scenes"].push_back(std::move(r.report));
+      pages.push_back(std::move(r.html));
+      continue;
+    }
+    // Frame by frame: the frame's coordinates in the topology, validated as a scene.
+    TrajectoryFrames& tf = *job.frames;
+    nlohmann::json frame_entries = nlohmann::json::array();
+    for (size_t k : tf.frames()) {
+      tf.load(k);
+      Scene sk = job.scene;
+      sk.structures[0].data = job.traj.fit.empty() ? tf.structure() : tf.fitted_structure();
+      const std::string name = job.name + "@" + std::to_string(k);
+      validate::SceneValidation r = run_one(sk, name, job.path);
+      r.report["trajectory_name"] = job.name;
+      r.report["trajectory"] = job.traj.path;
+      r.report["frame"] = k;
+      r.report["time_ps"] = tf.frame().time_ps ? nlohmann::json(*tf.frame().time_ps) : nlohmann::json(nullptr);
+      r.report["rmsd_A"] = tf.rmsd_A() ? nlohmann::json(*tf.rmsd_A()) : nlohmann::json(nullptr);
+      print_rows(name, r.report);
+      frame_entries.push_back(r.report);
+      report["scenes"].push_back(std::move(r.report));
+      pages.push_back(std::move(r.html));
+    }
+    const nlohmann::json summary = validate::summarize_trajectory(frame_entries);
+    if (!args.quiet)
+      for (auto m = summary["methods"].begin(); m != summary["methods"].end(); ++m) {
+        const nlohmann::json& mae = m->value("ao_mae", nlohmann::json::object());
+        const nlohmann::json& iou = m->value("coverage_iou", nlohmann::json::object());
+        std::printf("%-28s %-10s %-5s ao_mae mean %s max %s (frame %s), iou min %s (frame %s), %zu frames\n",
+                    job.name.c_str(), m.key().c_str(), summary["pass"].get<bool>() ? "yes" : "NO",
+                    number(mae.value("mean", nlohmann::json()), "%.4f").c_str(),
+                    number(mae.value("max", nlohmann::json()), "%.4f").c_str(),
+                    mae.contains("frame_max") ? mae["frame_max"].dump().c_str() : "-",
+                    number(iou.value("min", nlohmann::json()), "%.5f").c_str(),
+                    iou.contains("frame_min") ? iou["frame_min"].dump().c_str() : "-", tf.frames().size());
+      }
+    nlohmann::json frames_list = nlohmann::json::array();
+    for (size_t k : tf.frames()) frames_list.push_back(k);
+    report["trajectories"].push_back({{"name", job.name},
+                                      {"source", job.path},
+                                      {"trajectory", job.traj.path},
+                                      {"format", tf.reader().format()},
+                                      {"frames", frames_list},
+                                      {"summary", summary}});
   }
   report["pass"] = failures.empty();
   if (!args.report_dir.empty()) {
@@ -205,7 +303,12 @@ Runner add_validate_command(CLI::App& app) {
   auto args = std::make_shared<ValidateArgs>();
   CLI::App* cmd = app.add_subcommand(
       "validate", "Render scenes with both backends and measure rt against ref (exit 5 if a bound is violated)");
-  cmd->add_option("scenes", args->scenes, "Scene .json files (or structure files, default settings)")->required();
+  cmd->add_option("scenes", args->scenes,
+                  "Scene .json files (or structure files, default settings), each optionally followed by a trajectory "
+                  "(XTC, TRR, DCD) to validate frame by frame")
+      ->required();
+  cmd->add_option("--frames", args->frames,
+                  "Frames A:B[:STEP] of the trajectories (0-based, B exclusive) [default: the scenes', else all]");
   cmd->add_option("--report", args->report_dir, "Write DIR/report.json and DIR/index.html (DIR is created)");
   cmd->add_option("--scale", args->scale, "Image size factor (e.g. 0.25 for a quick run)")->capture_default_str();
   cmd->add_option("--methods", args->methods, "Only these AO methods of the scenes (comma-separated)");

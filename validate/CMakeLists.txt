@@ -13,5 +13,6 @@ if(OCULAR_WITH_RT)
     trade_sweep.cpp
   )
   target_link_libraries(ocular_validate
-    PUBLIC ocular_areas ocular_report ocular_metrics ocular_ref ocular_rt nlohmann_json::nlohmann_json)
+    PUBLIC ocular_areas ocular_report ocular_metrics ocular_ref ocular_rt nlohmann_json::nlohmann_json
+    PRIVATE ${CMAKE_DL_LIBS})
 endif()

@@ -1,5 +1,7 @@
 #include "validate/reference_cache.h"
 
+#include <dlfcn.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -26,12 +28,16 @@ std::string read_all(const std::string& path) {
 
 std::string stem(const std::string& dir, const std::string& key) { return dir + "/ref-" + key; }
 
-// The running program's size and modification time: any rebuild of Ocular (which may
-// change the reference renderer) gives new keys, so a cache never outlives the code
-// that filled it.
+// The size and modification time of the file that holds this code (the ocular-validate
+// module, or a test program; not the launcher, which a rebuild of the renderer leaves as
+// it is): any rebuild gives new keys, so a cache never outlives the code that filled it.
 std::string program_identity() {
   std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  Dl_info info{};
+  std::filesystem::path exe;
+  if (dladdr(reinterpret_cast<void*>(&program_identity), &info) && info.dli_fname && info.dli_fname[0])
+    exe = std::filesystem::canonical(info.dli_fname, ec);
+  if (exe.empty() || ec) exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) return "unknown program";
   const auto size = std::filesystem::file_size(exe, ec);
   const auto time = std::filesystem::last_write_time(exe, ec).time_since_epoch().count();
@@ -46,7 +52,13 @@ std::string reference_key(const Scene& scene, const std::string& options) {
   fnv1a(h, program_identity());
   fnv1a(h, scene_to_json(scene));
   fnv1a(h, options);
-  for (const StructureSource& s : scene.structures) fnv1a(h, read_all(s.path));
+  for (const StructureSource& s : scene.structures) {
+    fnv1a(h, read_all(s.path));
+    // The coordinates used, which are not the file's for a trajectory's frame.
+    if (s.data && !s.data->position.empty())
+      fnv1a(h, std::string(reinterpret_cast<const char*>(s.data->position.data()),
+                           s.data->position.size() * sizeof(s.data->position[0])));
+  }
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
   return buf;

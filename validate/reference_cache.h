@@ -4,8 +4,9 @@
 //
 // An entry is keyed by everything that determines the reference image: the scene as
 // scene_to_json writes it (at the size rendered), the reference options, the bytes of
-// every structure file, a format version, and the identity (path, size, modification
-// time) of the running program, so that a rebuilt Ocular never reuses old references. Entries are two files,
+// every structure file and the coordinates used (a trajectory's frame puts its own into
+// the topology), a format version, and the identity (path, size, modification time) of
+// the module that holds the reference code, so that a rebuilt Ocular never reuses old references. Entries are two files,
 // ref-<key>.exr (the Frame, every AOV) and ref-<key>.json (the reference statistics of report.json), each written
 // atomically; a missing or unreadable half counts as a miss.
 #pragma once

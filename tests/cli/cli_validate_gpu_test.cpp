@@ -3,8 +3,10 @@
 // AO forced to 1) failing them, structure files in place of scenes, and bad input.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -208,6 +210,89 @@ TEST_F(CliValidate, TradeMeasuresEveryParameterAndPlotsIt) {
   EXPECT_NE(html.find("<svg class=\"trade\""), std::string::npos);
   EXPECT_NE(html.find("Pareto front"), std::string::npos);
   EXPECT_NE(html.find("for AO MAE &le; 0.05"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ocular::test
+
+namespace ocular::test {
+namespace {
+
+// A structure followed by its trajectory: one report scene a frame (NAME@FRAME, with the
+// frame, its time and the trajectory), the frames' summary in "trajectories" (means and
+// extremes equal to the frames' own values), a per-frame plot in the page, and a reference
+// cache keyed by the frame's coordinates (every frame its own reference; all reused the
+// second time).
+TEST(CliValidateTrajectory, FrameByFrameWithASummary) {
+  REQUIRE_GL();
+  const std::string dir = make_temp_dir("cli_validate_traj");
+  const std::string t = "'" + scenes_dir() + "/trajectories/sampletrajectory";
+  const std::string cmd = "validate " + t + ".pdb' " + t + ".xtc' --frames 0:10:3 --scale 0.25 --max-spp 8 "
+                          "--no-peer --methods object,none --reference-cache refs -q --report ";
+  CommandResult r = run_ocular(cmd + "a", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json rep = nlohmann::json::parse(read_text(dir + "/a/report.json"));
+  ASSERT_EQ(rep["scenes"].size(), 4u);
+  const int frames[] = {0, 3, 6, 9};
+  std::set<std::string> distinct_mae;
+  for (int i = 0; i < 4; ++i) {
+    const nlohmann::json& sc = rep["scenes"][i];
+    EXPECT_EQ(sc["name"], "sampletrajectory@" + std::to_string(frames[i]));
+    EXPECT_EQ(sc["frame"], frames[i]);
+    EXPECT_NEAR(sc["time_ps"].get<double>(), frames[i], 1e-4);  // 1 ps a frame
+    EXPECT_EQ(sc["trajectory_name"], "sampletrajectory");
+    EXPECT_FALSE(sc["reference"]["cached"].get<bool>()) << "frame " << frames[i] << " is not frame 0";
+    distinct_mae.insert(sc["methods"][0]["metrics"]["ao_mae"].dump());
+  }
+  EXPECT_EQ(distinct_mae.size(), 4u);  // four frames, four images
+  ASSERT_EQ(rep["trajectories"].size(), 1u);
+  const nlohmann::json& tr = rep["trajectories"][0];
+  EXPECT_EQ(tr["format"], "xtc");
+  EXPECT_EQ(tr["frames"], nlohmann::json({0, 3, 6, 9}));
+  EXPECT_TRUE(tr["summary"]["pass"].get<bool>());
+  for (int mi = 0; mi < 2; ++mi) {
+    const std::string method = mi == 0 ? "object" : "none";
+    const nlohmann::json& s = tr["summary"]["methods"][method]["ao_mae"];
+    double sum = 0, hi = -1;
+    int at = -1;
+    for (int i = 0; i < 4; ++i) {
+      const double v = rep["scenes"][i]["methods"][mi]["metrics"]["ao_mae"];
+      sum += v;
+      if (v > hi) hi = v, at = frames[i];
+    }
+    EXPECT_EQ(s["frames"], 4);
+    EXPECT_NEAR(s["mean"].get<double>(), sum / 4, 1e-12) << method;
+    EXPECT_EQ(s["max"].get<double>(), hi) << method;
+    EXPECT_EQ(s["frame_max"], at) << method;
+  }
+  const std::string html = read_text(dir + "/a/index.html");
+  EXPECT_NE(html.find("sampletrajectory: 4 frames of"), std::string::npos);
+  EXPECT_NE(html.find("rt against ref per frame"), std::string::npos);
+  // Again with the cache: every frame's reference is reused.
+  r = run_ocular(cmd + "b", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json again = nlohmann::json::parse(read_text(dir + "/b/report.json"));
+  for (const nlohmann::json& sc : again["scenes"]) EXPECT_TRUE(sc["reference"]["cached"].get<bool>()) << sc["name"];
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliValidateTrajectory, BadInputsGiveOneLine) {
+  const std::string dir = make_temp_dir("cli_validate_traj_bad");
+  const std::string t = "'" + scenes_dir() + "/trajectories/sampletrajectory";
+  CommandResult r = run_ocular("validate " + t + ".xtc' --report x", dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("a trajectory must follow its topology"), std::string::npos) << r.err;
+  r = run_ocular("validate " + t + ".pdb' --frames 0:2 --report x", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--frames needs a TRAJECTORY"), std::string::npos) << r.err;
+  r = run_ocular("validate '" + scenes_dir() + "/structures/1crn.pdb' " + t + ".xtc' --report x", dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("115 atoms a frame"), std::string::npos) << r.err;
+  r = run_ocular("validate " + t + ".pdb' " + t + ".xtc' --frames 0:11 --report x", dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("has 10 frames"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir));  // no report folder left
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "validate/report/html_report.h"
+#include "validate/report/trajectory_summary.h"
 #include "validate/report/trade_plot.h"
 
 #include <algorithm>
@@ -290,6 +291,14 @@ std::string html_report(const Json& report, const std::vector<HtmlScene>& scenes
         << value_text(m["metrics"]["time_ref_s"]) << "</td><td>" << value_text(m["metrics"]["time_rt_s"])
         << "</td></tr>";
   s << "</table>\n";
+  // Trajectories validated frame by frame: their summary first, the frames' pages below.
+  if (report.contains("trajectories"))
+    for (const Json& t : report["trajectories"]) {
+      Json frames = Json::array();
+      for (const Json& sc : report["scenes"])
+        if (sc.value("trajectory_name", "") == t["name"]) frames.push_back(sc);
+      s << trajectory_html(t, frames);
+    }
 
   for (size_t i = 0; i < scenes.size(); ++i) {
     const Json& sc = report["scenes"][i];
