@@ -7,6 +7,7 @@
 // "trajectory" key, is validated frame by frame: one report scene a frame ("NAME@FRAME"),
 // and the frames' summary in report.json's "trajectories" (validate/report/trajectory_summary.h).
 // Exit 5 when any "expect" bound of any scene is violated (each is named on stderr).
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -25,8 +26,10 @@
 #include "cli/report_folder.h"
 #include "common/base/interrupt_cleanup.h"
 #include "cli/progress_bar.h"
+#include "cli/frame_distributor.h"
 #include "cli/trajectory_frames.h"
 #include "common/traj/trajectory_format.h"
+#include "validate/report/html_scene_json.h"
 #include "validate/report/trajectory_summary.h"
 #include "common/base/atomic_file.h"
 #include "common/scene/default_scene.h"
@@ -145,7 +148,8 @@ int run_validate(const ValidateArgs& args) {
   // A report folder this run creates is removed again if the run fails or is interrupted
   // before the report is in it.
   std::optional<ReportFolder> report_folder;
-  if (!args.report_dir.empty()) report_folder.emplace(args.report_dir, "--report", "report.json");
+  if (!args.report_dir.empty() && mpi_rank_from_environment() == 0)
+    report_folder.emplace(args.report_dir, "--report", "report.json");
 
   // Every scene (and trajectory) is read and checked before anything is rendered.
   std::vector<Job> jobs;
@@ -190,6 +194,7 @@ int run_validate(const ValidateArgs& args) {
     throw UsageError("validate", "--frames needs a TRAJECTORY after a scene or structure (or a scene with a "
                                  "\"trajectory\")");
 
+  FrameDistributor dist;  // under mpirun: the frames of the trajectories spread over the ranks
   rt::Backend rt;
   nlohmann::json report;
   report["ocular_version"] = "0.1.0";
@@ -210,7 +215,7 @@ int run_validate(const ValidateArgs& args) {
   report["scenes"] = nlohmann::json::array();
   std::vector<validate::HtmlScene> pages;
   std::vector<std::string> failures;
-  if (!args.quiet)
+  if (!args.quiet && dist.rank() == 0)
     std::printf("%-28s %-10s %-5s %8s %8s %8s %9s %9s\n", "scene", "ao_method", "pass", "ao_mae", "ao_bias", "iou",
                 "ref_s", "rt_s");
   auto print_rows = [&](const std::string& name, const nlohmann::json& r) {
@@ -234,27 +239,72 @@ int run_validate(const ValidateArgs& args) {
   };
   for (Job& job : jobs) {
     if (!job.frames) {
+      if (dist.rank() != 0) continue;  // a single scene: rank 0's
       validate::SceneValidation r = run_one(job.scene, job.name, job.path);
       print_rows(job.name, r.report);
       report["scenes"].push_back(std::move(r.report));
       pages.push_back(std::move(r.html));
       continue;
     }
-    // Frame by frame: the frame's coordinates in the topology, validated as a scene.
+    // Frame by frame: the frame's coordinates in the topology, validated as a scene. Under
+    // mpirun the frames spread over the ranks (dynamic scheduling); rank 0 gathers the
+    // reports and pages in frame order and alone prints and writes.
     TrajectoryFrames& tf = *job.frames;
+    struct FrameResult {
+      size_t index;
+      nlohmann::json report;
+      validate::HtmlScene html;
+      std::vector<std::string> failures;
+    };
+    std::vector<FrameResult> results;
+    bool failed = false;
+    dist.begin(tf.frames().size());
+    while (const std::optional<size_t> i = dist.next()) {
+      const size_t k = tf.frames()[*i];
+      try {
+        tf.load(k);
+        Scene sk = job.scene;
+        sk.structures[0].data = job.traj.fit.empty() ? tf.structure() : tf.fitted_structure();
+        const std::string name = job.name + "@" + std::to_string(k);
+        ProgressBar bar(!args.quiet && !dist.distributed() && ProgressBar::stderr_is_terminal());
+        opt.interrupter = &bar;
+        validate::SceneValidation r = validate::validate_scene(sk, name, job.path, opt, rt);
+        bar.finish();
+        r.report["trajectory_name"] = job.name;
+        r.report["trajectory"] = job.traj.path;
+        r.report["frame"] = k;
+        r.report["time_ps"] = tf.frame().time_ps ? nlohmann::json(*tf.frame().time_ps) : nlohmann::json(nullptr);
+        r.report["rmsd_A"] = tf.rmsd_A() ? nlohmann::json(*tf.rmsd_A()) : nlohmann::json(nullptr);
+        std::vector<std::string> f;
+        for (const std::string& x : r.failures) f.push_back(name + " " + x);
+        if (!dist.distributed()) print_rows(name, r.report);
+        results.push_back({*i, std::move(r.report), std::move(r.html), std::move(f)});
+      } catch (const std::exception& e) {
+        if (!dist.distributed()) throw;
+        std::fprintf(stderr, "ocular: error: MPI rank %d: frame %zu: %s\n", dist.rank(), k, e.what());
+        failed = true;
+      }
+    }
+    if (dist.distributed()) {
+      nlohmann::json mine = nlohmann::json::array();
+      for (const FrameResult& r : results)
+        mine.push_back({{"index", r.index}, {"report", r.report}, {"html", validate::html_scene_to_json(r.html)},
+                        {"failures", r.failures}});
+      const std::vector<std::string> parts = dist.gather(mine.dump());
+      if (dist.any(failed)) return 1;
+      if (dist.rank() != 0) continue;
+      results.clear();
+      for (const std::string& p : parts)
+        for (const nlohmann::json& j : nlohmann::json::parse(p))
+          results.push_back({j.at("index").get<size_t>(), j.at("report"), validate::html_scene_from_json(j.at("html")),
+                             j.at("failures").get<std::vector<std::string>>()});
+      std::sort(results.begin(), results.end(),
+                [](const FrameResult& a, const FrameResult& b) { return a.index < b.index; });
+      for (const FrameResult& r : results) print_rows(r.report["name"].get<std::string>(), r.report);
+    }
     nlohmann::json frame_entries = nlohmann::json::array();
-    for (size_t k : tf.frames()) {
-      tf.load(k);
-      Scene sk = job.scene;
-      sk.structures[0].data = job.traj.fit.empty() ? tf.structure() : tf.fitted_structure();
-      const std::string name = job.name + "@" + std::to_string(k);
-      validate::SceneValidation r = run_one(sk, name, job.path);
-      r.report["trajectory_name"] = job.name;
-      r.report["trajectory"] = job.traj.path;
-      r.report["frame"] = k;
-      r.report["time_ps"] = tf.frame().time_ps ? nlohmann::json(*tf.frame().time_ps) : nlohmann::json(nullptr);
-      r.report["rmsd_A"] = tf.rmsd_A() ? nlohmann::json(*tf.rmsd_A()) : nlohmann::json(nullptr);
-      print_rows(name, r.report);
+    for (FrameResult& r : results) {
+      failures.insert(failures.end(), r.failures.begin(), r.failures.end());
       frame_entries.push_back(r.report);
       report["scenes"].push_back(std::move(r.report));
       pages.push_back(std::move(r.html));
@@ -281,6 +331,7 @@ int run_validate(const ValidateArgs& args) {
                                       {"frames", frames_list},
                                       {"summary", summary}});
   }
+  if (dist.rank() != 0) return 0;  // rank 0 reports for all
   report["pass"] = failures.empty();
   if (!args.report_dir.empty()) {
     write_text_file_atomically(args.report_dir + "/report.json", report.dump(2) + "\n");

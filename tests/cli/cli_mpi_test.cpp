@@ -134,5 +134,44 @@ TEST(CliMpi, ABadFrameIsNamedTheOthersAreWrittenAndTheRunFails) {
   fs::remove_all(dir);
 }
 
+// `mpirun -np 2 ocular validate TOPOLOGY TRAJECTORY`: rank 0 writes one report with every
+// frame in frame order and the same metrics as one process (the timings aside), the
+// summary over all frames, and the page with every frame's pictures.
+TEST(CliMpi, TwoRanksValidateTheFramesAsOneProcessDoes) {
+  std::string why;
+  if (!mpi_available(&why)) GTEST_SKIP() << why;
+  const std::string dir = make_temp_dir("cli_mpi_validate");
+  const std::string args = "validate " + traj("sampletrajectory.pdb") + " " + traj("sampletrajectory.xtc") +
+                           " --frames 0:10:3 --scale 0.25 --max-spp 8 --no-areas --methods object,none -q --report ";
+  const CommandResult one = run_ocular(args + "one", dir);
+  if (one.exit_code == 3) GTEST_SKIP() << "no OpenGL/OpenCL: " << one.err;
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const CommandResult two = run_mpi(args + "two", dir);
+  ASSERT_EQ(two.exit_code, 0) << two.err << two.out;
+  auto load = [&](const std::string& f) {
+    std::ifstream in(dir + "/" + f + "/report.json");
+    return nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+  };
+  const nlohmann::json a = load("one"), b = load("two");
+  ASSERT_EQ(b["scenes"].size(), 4u);
+  ASSERT_EQ(a["scenes"].size(), 4u);
+  for (size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(b["scenes"][i]["name"], a["scenes"][i]["name"]);
+    EXPECT_EQ(b["scenes"][i]["frame"], a["scenes"][i]["frame"]);
+    for (size_t m = 0; m < 2; ++m)
+      for (const char* k : {"ao_mae", "ao_bias", "coverage_iou", "depth_mae_A", "flip_mean", "ssim"})
+        EXPECT_EQ(b["scenes"][i]["methods"][m]["metrics"][k], a["scenes"][i]["methods"][m]["metrics"][k])
+            << a["scenes"][i]["name"] << " " << k;
+  }
+  EXPECT_EQ(b["trajectories"][0]["summary"]["methods"]["object"]["ao_mae"],
+            a["trajectories"][0]["summary"]["methods"]["object"]["ao_mae"]);
+  std::ifstream page(dir + "/two/index.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), {});
+  for (const char* f : {"sampletrajectory@0", "sampletrajectory@3", "sampletrajectory@6", "sampletrajectory@9"})
+    EXPECT_NE(html.find(std::string("id=\"") + f + "\""), std::string::npos) << f;
+  EXPECT_GT(html.size(), 100000u);  // the frames' pictures came along
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ocular::test
