@@ -208,7 +208,9 @@ ConcaveClipFeatures::ConcaveClipFeatures(const ConcaveClipView& v, const SesConc
 
 void ConcaveClipFeatures::add_arc(const ConcaveClipView& v, const Vec3d& q, uint32_t saddle, uint32_t arc) {
   const SesSaddle& s = v.patches.saddles[saddle];
-  arcs_.push_back({s.ring_center - q, s.axis, s.e1, s.e2, s.ring_radius, s.arcs[arc].first, s.arcs[arc].second});
+  const double t1 = s.arcs[arc].first, t2 = s.arcs[arc].second;
+  arcs_.push_back({s.ring_center - q, s.axis, s.e1, s.e2, s.ring_radius, t1, t2,
+                   s.e1 * std::cos(t1) + s.e2 * std::sin(t1), s.e1 * std::cos(t2) + s.e2 * std::sin(t2)});
 }
 
 void ConcaveClipFeatures::add_face(const ConcaveClipView& v, const Vec3d& q, uint32_t a) {
@@ -232,10 +234,16 @@ double ConcaveClipFeatures::arc_distance(const Arc& a, const Vec3d& x, double bo
   if (!(sr > 0)) return std::sqrt(z * z + a.rho * a.rho);  // on the axis: every ring point is nearest
   const double d2 = z * z + (sr - a.rho) * (sr - a.rho);  // to the whole ring
   if (!(d2 < bound * bound)) return HUGE_VAL;  // no nearer than the bound: the azimuth is not needed
-  const double d = std::sqrt(d2);
-  const double psi = wrap_2pi(std::atan2(dot(pr, a.e2), dot(pr, a.e1)));
-  if (wrap_2pi(psi - a.t1) > a.t2 - a.t1) return HUGE_VAL;
-  return d;
+  // Within the arc's azimuths [t1, t2] (e1, e2, axis right-handed: sin(psi - t) is the
+  // axis component of u(t) x pr), by signs instead of an angle: an arc of at most pi holds
+  // the directions after its start and before its end; a longer one all but those strictly
+  // inside its complement (shorter than pi).
+  const double len = a.t2 - a.t1;
+  const double after_start = dot(cross(a.u1, pr), a.axis), before_end = dot(cross(pr, a.u2), a.axis);
+  const bool inside = len >= kTwoPi ? true
+                      : len <= kPi  ? after_start >= 0 && before_end >= 0
+                                    : !(after_start < 0 && before_end < 0);
+  return inside ? std::sqrt(d2) : HUGE_VAL;
 }
 
 double ConcaveClipFeatures::face_distance(const Face& f, const Vec3d& x, double bound) const {
@@ -365,6 +373,49 @@ ConcaveIntegral clipped_concave_integral(const ConcaveClipView& v, const SesConc
   return out;
 }
 
+namespace {
+
+bool window_may_reach(const Vec3d& ring_center, const Vec3d& e1, const Vec3d& e2, double rho, double lo, double hi,
+                      const Polygon& poly, double p) {
+  // h(psi): the distance from the probe at psi to the polygon, minus p; rho-Lipschitz in psi
+  // (the distance is 1-Lipschitz in the position, which moves at speed rho). On [a, b] its
+  // minimum is at least (h(a) + h(b) - rho (b - a)) / 2.
+  auto h = [&](double psi) {
+    const Vec3d r = ring_center + (e1 * std::cos(psi) + e2 * std::sin(psi)) * rho;
+    const double d = length(r);
+    if (!(d > 0)) return -p;
+    const double cmax = cos_to_polygon(poly, r / d);
+    return std::sqrt(std::max(0.0, d * d + p * p - 2 * d * p * cmax)) - p;
+  };
+  const double margin = 1e-9 * p;
+  struct Span { double a, b, ha, hb; int depth; };
+  Span stack[64];
+  int top = 0;
+  stack[top++] = {lo, hi, h(lo), h(hi), 0};
+  if (!(stack[0].ha > margin && stack[0].hb > margin)) return true;
+  while (top > 0) {
+    const Span sp = stack[--top];
+    if ((sp.ha + sp.hb - rho * (sp.b - sp.a)) / 2 > margin) continue;  // proven on this span
+    if (sp.depth >= 24 || top + 2 > 64) return true;
+    const double mid = 0.5 * (sp.a + sp.b), hm = h(mid);
+    if (!(hm > margin)) return true;
+    stack[top++] = {sp.a, mid, sp.ha, hm, sp.depth + 1};
+    stack[top++] = {mid, sp.b, hm, sp.hb, sp.depth + 1};
+  }
+  return false;
+}
+
+}  // namespace
+
+bool ring_window_may_reach_polygon(const Vec3d& ring_center, const Vec3d& e1, const Vec3d& e2, double rho, double lo,
+                                   double hi, const std::vector<Vec3d>& corners, double p) {
+  Polygon poly;
+  poly.d = corners;
+  for (size_t k = 0; k < corners.size(); ++k)
+    poly.m.push_back(normalize(cross(corners[k], corners[(k + 1) % corners.size()])));
+  return window_may_reach(ring_center, e1, e2, rho, lo, hi, poly, p);
+}
+
 void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& near_saddles,
                         const std::vector<uint32_t>& near_atoms, SesConcave& c) {
   const SesPatches& P = v.patches;
@@ -375,27 +426,48 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
   auto own = [&](uint32_t a) { return std::find(c.atoms.begin(), c.atoms.end(), a) != c.atoms.end(); };
   const std::vector<SphereCap> vcaps = concave_vertex_caps(v, c);
 
-  // Candidate arcs: rings within 2 p of q whose arc meets that window, except the arcs of
-  // this probe's own rings that end at q.
+  // Every point within p of the polygon lies in the ball B(mc, rc): the polygon lies in the
+  // cap of its unit sphere about u (the mean of its corners) of angular radius g, so in the
+  // ball of center q + p cos(g) u and radius p sin(g); add p. (g near 90 degrees: B(q, 2 p).)
+  Vec3d mc = q;
+  double rc = 2 * p;
+  {
+    Vec3d u{0, 0, 0};
+    for (const Vec3d& d : poly.d) u += d;
+    const double lu = length(u);
+    if (lu > 0) {
+      u = u / lu;
+      double cg = 1;
+      for (const Vec3d& d : poly.d) cg = std::min(cg, dot(u, d));
+      if (cg > 1e-3) {
+        mc = q + u * (p * cg);
+        rc = std::min(2 * p, p * (1 + std::sqrt((1 - cg) * (1 + cg))) * (1 + 1e-9));
+      }
+    }
+  }
+  // Candidate arcs: rings that come within rc of mc, the parts of their arcs that do, except
+  // the arcs of this probe's own rings that end at q.
   std::vector<std::pair<uint32_t, uint32_t>> arcs;
   std::vector<std::pair<double, double>> windows;  // azimuth windows of the candidate arcs
   std::vector<size_t> window_arc;                  // the candidate arc of each window
   for (uint32_t si : near_saddles) {
     const SesSaddle& s = P.saddles[si];
-    const Vec3d qr = q - s.ring_center;
+    const Vec3d qr = mc - s.ring_center;
     const double zq = dot(qr, s.axis);
     const double sq = std::sqrt(std::max(0.0, length2(qr) - zq * zq));
-    if (zq * zq + (sq - s.ring_radius) * (sq - s.ring_radius) >= 4 * p * p) continue;
+    if (zq * zq + (sq - s.ring_radius) * (sq - s.ring_radius) >= rc * rc) continue;
     const double tq = wrap_2pi(std::atan2(dot(qr, s.e2), dot(qr, s.e1)));
-    const double K = sq > 0 ? (zq * zq + sq * sq + s.ring_radius * s.ring_radius - 4 * p * p) / (2 * sq * s.ring_radius)
+    const double K = sq > 0 ? (zq * zq + sq * sq + s.ring_radius * s.ring_radius - rc * rc) / (2 * sq * s.ring_radius)
                             : -2.0;
     const double omega = K <= -1 ? kPi : std::acos(std::min(1.0, K));
     const bool own_ring = own(s.i) && own(s.j);
+    const Vec3d qo = q - s.ring_center;
+    const double t_own = own_ring ? wrap_2pi(std::atan2(dot(qo, s.e2), dot(qo, s.e1))) : 0.0;
     for (uint32_t k = 0; k < s.arcs.size(); ++k) {
       const auto& arc = s.arcs[k];
       if (own_ring) {
-        const double e1 = std::fabs(std::remainder(arc.first - tq, kTwoPi));
-        const double e2 = std::fabs(std::remainder(arc.second - tq, kTwoPi));
+        const double e1 = std::fabs(std::remainder(arc.first - t_own, kTwoPi));
+        const double e2 = std::fabs(std::remainder(arc.second - t_own, kTwoPi));
         if (std::min(e1, e2) < 1e-7) continue;  // ends here: its far end's cap covers it
       }
       // The parts of the arc inside the window (tq - omega, tq + omega): up to two.
@@ -413,6 +485,30 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
       while (window_arc.size() < windows.size()) window_arc.push_back(arcs.size() - 1);
     }
   }
+  // Every arc within 2 p is kept for the choice of faces (a face bounded by a near arc is a
+  // candidate); only the windows that may clip go to the tests.
+  const std::vector<std::pair<uint32_t, uint32_t>> near_arcs = arcs;
+  {
+    std::vector<std::pair<uint32_t, uint32_t>> kept_arcs;
+    std::vector<std::pair<double, double>> kept_windows;
+    std::vector<size_t> kept_window_arc;
+    size_t last_arc = SIZE_MAX;
+    for (size_t wi = 0; wi < windows.size(); ++wi) {
+      const SesSaddle& s = P.saddles[arcs[window_arc[wi]].first];
+      if (!window_may_reach(s.ring_center - q, s.e1, s.e2, s.ring_radius, windows[wi].first, windows[wi].second, poly,
+                            p))
+        continue;
+      if (window_arc[wi] != last_arc) {
+        kept_arcs.push_back(arcs[window_arc[wi]]);
+        last_arc = window_arc[wi];
+      }
+      kept_windows.push_back(windows[wi]);
+      kept_window_arc.push_back(kept_arcs.size() - 1);
+    }
+    arcs = std::move(kept_arcs);
+    windows = std::move(kept_windows);
+    window_arc = std::move(kept_window_arc);
+  }
   // Candidate faces: atoms (not this probe's) whose exposed face comes within 2 p of q:
   // the radial projection of q is exposed, or one of the candidate arcs bounds the face.
   // Distance from x (absolute) to the exposed face of atom a, HUGE_VAL unless below the
@@ -429,15 +525,66 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
       return false;
     });
   };
+  // The balls that may cover a point of sphere a inside B(mc, rc) (where every radial
+  // projection the grid below tests lies: within p of a point of the polygon): the
+  // touching atoms' first, then a's cutting balls; the others cannot (their caps on the
+  // sphere miss that one), so scanning these alone gives the same answer.
+  auto balls_near = [&](uint32_t a, std::vector<uint32_t>* out) {
+    out->clear();
+    const Vec3d ca = v.centers[a], dm = mc - ca;
+    const double Ra = v.sas_radii[a], e = length(dm);
+    const double am = e > 0 ? (Ra * Ra + e * e - rc * rc) / (2 * Ra * e) : -2.0;
+    auto meets = [&](uint32_t b) {
+      const Vec3d db = v.centers[b] - ca;
+      const double d = length(db), Rb = v.sas_radii[b];
+      if (!(d > 0) || !(e > 0) || am <= -1) return true;
+      const double ab = (Ra * Ra + d * d - Rb * Rb) / (2 * Ra * d);
+      if (ab <= -1) return true;
+      if (ab >= 1 || am >= 1) return false;
+      const double g = dot(db, dm) / (d * e);
+      return !(ab + am > 0 && g < ab * am - std::sqrt((1 - ab) * (1 + ab) * (1 - am) * (1 + am)) - 1e-12);
+    };
+    for (uint32_t b : c.atoms)
+      if (b != a && meets(b)) out->push_back(b);
+    for (uint32_t k = P.cutting_begin[a]; k < P.cutting_begin[a + 1]; ++k)
+      if (meets(P.cutting[k])) out->push_back(P.cutting[k]);
+  };
+  // Distance from x (absolute) to the exposed face of atom a, HUGE_VAL unless below the
+  // bound, the exposure decided by `balls` (balls_near's list for a). The ball that covers
+  // a point moves to the front: the grid's next point is near, and mostly covered by it.
+  auto face_dist_near = [&](uint32_t a, const Vec3d& x, double bound, std::vector<uint32_t>& balls) {
+    return exposed_face_distance(v.centers[a], v.sas_radii[a], x, bound, [&](const Vec3d& y) {
+      for (size_t i = 0; i < balls.size(); ++i) {
+        const uint32_t b = balls[i];
+        if (length2(y - v.centers[b]) < v.sas_radii[b] * v.sas_radii[b]) {
+          std::swap(balls[0], balls[i]);
+          return true;
+        }
+      }
+      return false;
+    });
+  };
   std::vector<uint32_t> faces;
   ConcaveClipFeatures cand;
   cand.p_ = p;
   for (const auto& [si, k] : arcs) cand.add_arc(v, q, si, k);
   for (uint32_t a : near_atoms) {
-    if (P.buried[a] || own(a) || !(length(v.centers[a] - q) < v.sas_radii[a] + 2 * p)) continue;
+    if (P.buried[a] || own(a)) continue;
+    // The face can come within p of the polygon only inside the cap of its sphere that
+    // B(mc, rc) cuts out, and only if the polygon's nearest point comes within R + p of the
+    // center (rigorous, vertex caps ignored).
+    const Vec3d ca = v.centers[a] - q;
+    const double R = v.sas_radii[a], D = length(ca), Dm = length(v.centers[a] - mc);
+    if (!(D < R + 2 * p) || !(Dm < R + rc) || !(Dm > R - rc)) continue;  // (all its rings are in near_saddles)
+    if (D > 0) {
+      const double cmax = cos_to_polygon(poly, ca / D);
+      if (std::sqrt(std::max(0.0, D * D + p * p - 2 * D * p * cmax)) > R + p) continue;
+    }
+    // That cap meets the face iff one of the face's arcs enters the ball (a near arc), or the
+    // cap lies in the face: then its center, the projection of mc, is exposed.
     bool near = false;
-    for (const auto& [si, k] : arcs) near = near || P.saddles[si].i == a || P.saddles[si].j == a;
-    if (near || face_dist(a, q, 2 * p, nullptr) < 2 * p) faces.push_back(a);
+    for (const auto& [si, k] : near_arcs) near = near || P.saddles[si].i == a || P.saddles[si].j == a;
+    if (near || face_dist(a, mc, HUGE_VAL, &c.atoms) < HUGE_VAL) faces.push_back(a);
   }
   bool clipped = false;
   // (1) Probe positions sampled along each candidate arc: the clip cap of each, against
@@ -474,6 +621,9 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
   // candidate arc and face, and against the faces of the touching atoms.
   std::vector<uint32_t> own_hit;
   {
+    std::vector<std::vector<uint32_t>> face_balls(faces.size()), own_balls(m);
+    for (size_t fi = 0; fi < faces.size(); ++fi) balls_near(faces[fi], &face_balls[fi]);
+    for (size_t o = 0; o < m; ++o) balls_near(c.atoms[o], &own_balls[o]);
     constexpr int N = 8;
     for (size_t fan = 1; fan + 1 < m; ++fan)
       for (int a = 0; a <= N; ++a)
@@ -488,11 +638,11 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
           const Vec3d xa = q + x;
           clipped = clipped || cand.moving_distance(x, p * (1 - 1e-9)) < HUGE_VAL;
           for (size_t fi = 0; fi < faces.size() && !clipped; ++fi)
-            clipped = face_dist(faces[fi], xa, p * (1 - 1e-9), nullptr) < HUGE_VAL;
-          for (uint32_t o : c.atoms)
-            if (std::find(own_hit.begin(), own_hit.end(), o) == own_hit.end() &&
-                face_dist(o, xa, p * (1 - 1e-7), &c.atoms) < HUGE_VAL)
-              own_hit.push_back(o);
+            clipped = face_dist_near(faces[fi], xa, p * (1 - 1e-9), face_balls[fi]) < HUGE_VAL;
+          for (size_t o = 0; o < m; ++o)
+            if (std::find(own_hit.begin(), own_hit.end(), c.atoms[o]) == own_hit.end() &&
+                face_dist_near(c.atoms[o], xa, p * (1 - 1e-7), own_balls[o]) < HUGE_VAL)
+              own_hit.push_back(c.atoms[o]);
         }
   }
   if (!clipped && own_hit.empty()) return;

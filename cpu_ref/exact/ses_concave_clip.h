@@ -76,6 +76,7 @@ class ConcaveClipFeatures {
   struct Arc {
     Vec3d center, axis, e1, e2;
     double rho = 0, t1 = 0, t2 = 0;
+    Vec3d u1, u2;  // the directions of the arc's ends (e1 cos t + e2 sin t), for the azimuth test
   };
   struct Face {
     Vec3d center;
@@ -109,16 +110,30 @@ struct ConcaveIntegral {
 // atoms if the integration does not converge within its budget (never seen).
 ConcaveIntegral clipped_concave_integral(const ConcaveClipView& v, const SesConcave& c);
 
+// Whether a probe on the ring arc psi in [lo, hi] (center ring_center relative to q, frame
+// e1, e2, radius rho) can come within p (1 - 1e-9) of the spherical polygon of q (its unit
+// corner directions, counterclockwise seen from outside; vertex caps ignored, so never less
+// than the patch itself): false only where proven, by the distance's Lipschitz bound on
+// spans halved up to 24 times; true where a sample comes that close or the proof fails.
+bool ring_window_may_reach_polygon(const Vec3d& ring_center, const Vec3d& e1, const Vec3d& e2, double rho, double lo,
+                                   double hi, const std::vector<Vec3d>& corners, double p);
+
 // Decides whether patch c is clipped and, if so, fills c.clip_arcs and c.clip_faces with
 // every arc and face that may come within p of it (so that the distance is exact there).
 // Given: the saddles of the atoms whose SAS spheres pass within 2 p of q (`near_saddles`,
-// indices into saddles) and those atoms (`near_atoms`). Detection, for each arc (except
-// those ending at q): the clip cap {x : |x - y| < p} of probe positions y sampled along the
-// part of the arc within 2 p of q (9 per window), tested exactly against the polygon and
-// conservatively against the vertex caps (inside one cap = covered); for each arc and face:
-// a barycentric grid of 42 points per fan triangle of the polygon outside the vertex caps.
-// An intrusion narrower than both samplings is missed (its area is then below their
-// spacing's square). Lists stay empty for a regular patch.
+// indices into saddles) and those atoms (`near_atoms`). Every point within p of the polygon
+// lies in a ball B(mc, rc) about the polygon's mean direction (rc <= 2 p): the candidate
+// arcs are the parts of arcs (except those ending at q) inside it, each dropped when
+// ring_window_may_reach_polygon proves it cannot reach the polygon; the candidate faces
+// those whose sphere meets that ball near the polygon (the polygon's nearest point within
+// R + p of the center), bounded by a candidate arc or with the ball's projection exposed.
+// Detection, for each kept arc: the clip cap {x : |x - y| < p} of probe positions y sampled
+// along its window (9 per window), tested exactly against the polygon and conservatively
+// against the vertex caps (inside one cap = covered); for each kept arc and candidate face,
+// and the faces of the touching atoms: a barycentric grid of 42 points per fan triangle of
+// the polygon outside the vertex caps. An arc is thus tested rigorously (vertex caps
+// aside); a face's intrusion narrower than the grid is missed (its area is then below the
+// grid spacing's square). Lists stay empty for a regular patch.
 void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& near_saddles,
                         const std::vector<uint32_t>& near_atoms, SesConcave& c);
 
