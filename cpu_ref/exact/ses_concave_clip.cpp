@@ -405,7 +405,119 @@ bool window_may_reach(const Vec3d& ring_center, const Vec3d& e1, const Vec3d& e2
   return false;
 }
 
+// The barycentric grid of a polygon (fan triangles from corner 0, N = 8), its corners
+// left out (contacts), on the unit sphere; `visit(u)` for each point.
+template <class Visit>
+void polygon_grid(const Polygon& poly, Visit visit) {
+  constexpr int N = 8;
+  for (size_t fan = 1; fan + 1 < poly.d.size(); ++fan)
+    for (int a = 0; a <= N; ++a)
+      for (int b = 0; a + b <= N; ++b) {
+        const int w = N - a - b;
+        if (a == N || b == N || w == N) continue;
+        visit(normalize(poly.d[0] * double(a) + poly.d[fan] * double(b) + poly.d[fan + 1] * double(w)));
+      }
+}
+
+// The patch of probe q touching three atoms, in the system of those three atoms alone:
+// whether no point of its boundary (their SAS union's) comes within p of the polygon but q
+// itself. Every SAS point of the whole molecule lies outside the three SAS balls, so it is
+// at least as far from a polygon point inside their union as that union's boundary is:
+// when this holds, nothing of the molecule clips the patch. The boundary's features:
+//  - the other point q' where the three SAS spheres meet (q mirrored through the plane of
+//    the centers): the polygon's nearest point to it, exactly;
+//  - the three ring arcs, each from q to q' outside the third ball: about the ring's axis
+//    every polygon point lies at an azimuth between q's and the third atom's (the contacts
+//    of the pair on the axis plane of q, the third's toward its center; no point reaches
+//    the axis when the ring is no spindle, rho > p), i.e. on the arc the third ball
+//    covers, so along the exposed arc the distance is least at its ends q and q';
+//  - the three faces: at the polygon grid (the detection's), a point whose radial
+//    projection onto an own SAS sphere lies within p must have it covered by one of the
+//    other two balls, and every grid point must lie inside the union.
+// False where any of these fails (then the molecule's own features decide), for a spindle
+// ring, collinear or cocircular atoms.
+bool unclipped_by_own_atoms(const ConcaveClipView& v, const SesConcave& c, const Polygon& poly,
+                            const std::vector<SphereCap>& vcaps) {
+  if (c.atoms.size() != 3) return false;
+  const double p = v.patches.probe_A;
+  const Vec3d q = c.center;
+  Vec3d C[3];
+  double R[3];
+  for (int l = 0; l < 3; ++l) C[l] = v.centers[c.atoms[l]] - q, R[l] = v.sas_radii[c.atoms[l]];  // relative to q
+  const Vec3d nrm = cross(C[1] - C[0], C[2] - C[0]);
+  const double ln = length(nrm);
+  if (!(ln > 1e-12)) return false;
+  const Vec3d n = nrm / ln;
+  const Vec3d qp = n * (2 * dot(C[0], n));  // q' - q: q mirrored through the plane of the centers
+  const double D = length(qp);
+  if (!(D > 1e-9 * p)) return false;  // q in the plane: q' = q
+  // q' within p of the polygon: fine where it is one of the fixed probes whose caps the
+  // patch loses anyway (the polygon outside its cap is at least p from it).
+  bool qp_is_a_vertex = false;
+  for (uint32_t o : c.overlaps)
+    qp_is_a_vertex = qp_is_a_vertex || length(v.patches.concave[o].center - q - qp) <= 1e-9 * p;
+  if (!qp_is_a_vertex) {
+    const double cmax = cos_to_polygon(poly, qp / D);
+    if (!(std::sqrt(std::max(0.0, D * D + p * p - 2 * D * p * cmax)) > p * (1 + 1e-9))) return false;
+  }
+  // Each ring (atoms a, b; third t): the polygon within the wedge about the axis that ball t
+  // covers, from the half-plane of q to that of q' through the third center. A plane through
+  // the axis with unit normal w (toward the third atom) has the polygon's point q + p u on
+  // its inner side iff u.w >= -(q - o).w / p, i.e. iff the polygon's largest cosine to -w
+  // is at most (q - o).w / p. The polygon is on the inner side of q's plane (its corners
+  // toward the pair lie in it, the third's toward the third center); a wedge wider than pi
+  // then holds it whole (the exposed wedge, under pi, lies beyond q's plane); a narrower one
+  // needs it on the inner side of the plane of q' too.
+  for (int l = 0; l < 3; ++l) {
+    const Vec3d &a = C[l], &b = C[(l + 1) % 3], &t = C[(l + 2) % 3];
+    const Vec3d ax = normalize(b - a);
+    auto perp = [&](const Vec3d& w) { return w - ax * dot(w, ax); };
+    const Vec3d sq = perp(-a), sq2 = perp(qp - a), sk = perp(t - a);  // q, q', c_t about the axis
+    const double turn = dot(cross(sq, sq2), ax);
+    if (!(std::fabs(turn) > 1e-12 * length2(sq))) return false;  // q, q' opposite (or q on the axis)
+    const double sgn = turn > 0 ? 1 : -1;
+    const bool narrow = sgn * dot(cross(sq, sk), ax) > 0 && sgn * dot(cross(sk, sq2), ax) > 0;  // under pi
+    Vec3d w1 = normalize(cross(ax, sq));
+    if (dot(w1, sk) < 0) w1 = -w1;
+    if (!(cos_to_polygon(poly, -w1) <= 1e-9)) return false;  // q's own plane: (q - o).w1 = 0
+    if (narrow) {
+      Vec3d w2 = normalize(cross(ax, sq2));
+      if (dot(w2, sk) < 0) w2 = -w2;
+      if (!(cos_to_polygon(poly, -w2) < dot(sq, w2) / p * (1 - 1e-9))) return false;
+    }
+  }
+  bool ok = true;
+  polygon_grid(poly, [&](const Vec3d& u) {
+    if (!ok) return;
+    for (const SphereCap& vc : vcaps)
+      if (dot(u, vc.n) > vc.a) return;  // removed by another fixed probe anyway
+    const Vec3d x = u * p;
+    double d2[3];
+    bool inside = false;
+    for (int l = 0; l < 3; ++l) {
+      d2[l] = length2(x - C[l]);
+      inside = inside || d2[l] < R[l] * R[l];
+    }
+    if (!inside) {
+      ok = false;
+      return;
+    }
+    for (int l = 0; l < 3 && ok; ++l) {
+      const double dl = std::sqrt(d2[l]);
+      if (!(std::fabs(dl - R[l]) < p * (1 - 1e-7)) || !(dl > 0)) continue;
+      const Vec3d y = C[l] + (x - C[l]) * (R[l] / dl);
+      const int m1 = (l + 1) % 3, m2 = (l + 2) % 3;
+      ok = length2(y - C[m1]) < R[m1] * R[m1] || length2(y - C[m2]) < R[m2] * R[m2];
+    }
+  });
+  return ok;
+}
+
 }  // namespace
+
+bool concave_unclipped_by_own_atoms(const ConcaveClipView& v, const SesConcave& c) {
+  return unclipped_by_own_atoms(v, c, polygon_of(v, c), concave_vertex_caps(v, c));
+}
 
 bool ring_window_may_reach_polygon(const Vec3d& ring_center, const Vec3d& e1, const Vec3d& e2, double rho, double lo,
                                    double hi, const std::vector<Vec3d>& corners, double p) {
@@ -425,6 +537,7 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
   const size_t m = poly.d.size();
   auto own = [&](uint32_t a) { return std::find(c.atoms.begin(), c.atoms.end(), a) != c.atoms.end(); };
   const std::vector<SphereCap> vcaps = concave_vertex_caps(v, c);
+  if (unclipped_by_own_atoms(v, c, poly, vcaps)) return;
 
   // Every point within p of the polygon lies in the ball B(mc, rc): the polygon lies in the
   // cap of its unit sphere about u (the mean of its corners) of angular radius g, so in the

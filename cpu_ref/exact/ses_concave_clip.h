@@ -110,6 +110,17 @@ struct ConcaveIntegral {
 // atoms if the integration does not converge within its budget (never seen).
 ConcaveIntegral clipped_concave_integral(const ConcaveClipView& v, const SesConcave& c);
 
+// Whether the patch of a probe touching three atoms is unclipped within the system of those
+// three atoms alone, which proves it unclipped in the molecule (every other SAS point lies
+// outside their SAS balls, so no nearer to the polygon than their union's boundary): the
+// other meeting point q' of the three SAS spheres no nearer than p (or one of the fixed
+// probes whose caps the patch loses), the polygon inside the wedge each third ball covers
+// about each pair's ring (exactly: then the rolling probe is nearest at q or q'), and at the
+// detection's polygon grid, every point inside the three balls with its projection onto an
+// own SAS sphere within p covered by the other two. Most patches pass (82-85 % of 1AF6's and
+// of AdK's with hydrogens); the rest go through the molecule's features (find_concave_clips).
+bool concave_unclipped_by_own_atoms(const ConcaveClipView& v, const SesConcave& c);
+
 // Whether a probe on the ring arc psi in [lo, hi] (center ring_center relative to q, frame
 // e1, e2, radius rho) can come within p (1 - 1e-9) of the spherical polygon of q (its unit
 // corner directions, counterclockwise seen from outside; vertex caps ignored, so never less
@@ -120,6 +131,7 @@ bool ring_window_may_reach_polygon(const Vec3d& ring_center, const Vec3d& e1, co
 
 // Decides whether patch c is clipped and, if so, fills c.clip_arcs and c.clip_faces with
 // every arc and face that may come within p of it (so that the distance is exact there).
+// First concave_unclipped_by_own_atoms: a patch it proves unclipped is left as it is.
 // Given: the saddles of the atoms whose SAS spheres pass within 2 p of q (`near_saddles`,
 // indices into saddles) and those atoms (`near_atoms`). Every point within p of the polygon
 // lies in a ball B(mc, rc) about the polygon's mean direction (rc <= 2 p): the candidate
