@@ -537,7 +537,6 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
   const size_t m = poly.d.size();
   auto own = [&](uint32_t a) { return std::find(c.atoms.begin(), c.atoms.end(), a) != c.atoms.end(); };
   const std::vector<SphereCap> vcaps = concave_vertex_caps(v, c);
-  if (unclipped_by_own_atoms(v, c, poly, vcaps)) return;
 
   // Every point within p of the polygon lies in the ball B(mc, rc): the polygon lies in the
   // cap of its unit sphere about u (the mean of its corners) of angular radius g, so in the

@@ -131,7 +131,8 @@ bool ring_window_may_reach_polygon(const Vec3d& ring_center, const Vec3d& e1, co
 
 // Decides whether patch c is clipped and, if so, fills c.clip_arcs and c.clip_faces with
 // every arc and face that may come within p of it (so that the distance is exact there).
-// First concave_unclipped_by_own_atoms: a patch it proves unclipped is left as it is.
+// For the patches concave_unclipped_by_own_atoms does not prove unclipped (the Contour-
+// Buildup asks it first, before it gathers the features near q).
 // Given: the saddles of the atoms whose SAS spheres pass within 2 p of q (`near_saddles`,
 // indices into saddles) and those atoms (`near_atoms`). Every point within p of the polygon
 // lies in a ball B(mc, rc) about the polygon's mean direction (rc <= 2 p): the candidate

@@ -268,7 +268,9 @@ void probe_overlaps_and_clips(const BuildContext& ctx, SesPatches* out) {
                                "-" + std::to_string(ib));
         }
       }
-      // Moving probes that clip the polygon (cpu_ref/exact/ses_concave_clip.h).
+      // Moving probes that clip the polygon (cpu_ref/exact/ses_concave_clip.h): none where the
+      // probe's own atoms prove it, else the molecule's features near q decide.
+      if (concave_unclipped_by_own_atoms(view, P)) continue;
       ctx.grid.query(q, ctx.r_max + 3 * p, near_atoms);
       arcs_seen.clear();
       for (uint32_t a : near_atoms) {
