@@ -228,27 +228,21 @@ int run_area_series(const AreaArgs& args, Scene scene, const std::function<nlohm
     std::fflush(stdout);
   };
   nlohmann::json frames = nlohmann::json::array();
-  bool failed = false;
-  dist.begin(tf.frames().size());
-  while (const std::optional<size_t> i = dist.next()) {
-    const size_t k = tf.frames()[*i];
-    try {
-      tf.load(k);
-      scene.structures[0].data = tf.structure();
-      nlohmann::json j = measure(scene);
-      j["frame"] = k;
-      j["time_ps"] = tf.frame().time_ps ? nlohmann::json(*tf.frame().time_ps) : nlohmann::json(nullptr);
-      j["rmsd_A"] = tf.rmsd_A() ? nlohmann::json(*tf.rmsd_A()) : nlohmann::json(nullptr);
-      j["trajectory"] = args.trajectory;
-      if (print_lines && !dist.distributed()) print_line(j);
-      frames.push_back(std::move(j));
-    } catch (const std::exception& e) {
-      if (!dist.distributed()) throw;
-      // One rank's bad frame: said here, the other frames go on, the run fails at the end.
-      std::fprintf(stderr, "ocular: error: MPI rank %d: frame %zu: %s\n", dist.rank(), k, e.what());
-      failed = true;
-    }
-  }
+  // One rank's bad frame: said there, the other frames go on, the run fails at the end.
+  const bool failed = dist.run(
+      tf.frames().size(), [&](size_t i) { return tf.frames()[i]; },
+      [&](size_t i) {
+        const size_t k = tf.frames()[i];
+        tf.load(k);
+        scene.structures[0].data = tf.structure();
+        nlohmann::json j = measure(scene);
+        j["frame"] = k;
+        j["time_ps"] = tf.frame().time_ps ? nlohmann::json(*tf.frame().time_ps) : nlohmann::json(nullptr);
+        j["rmsd_A"] = tf.rmsd_A() ? nlohmann::json(*tf.rmsd_A()) : nlohmann::json(nullptr);
+        j["trajectory"] = args.trajectory;
+        if (print_lines && !dist.distributed()) print_line(j);
+        frames.push_back(std::move(j));
+      });
   if (dist.distributed()) {
     // Every rank's frames to rank 0, in frame order; rank 0 alone writes the outputs.
     const std::vector<std::string> parts = dist.gather(frames.dump());

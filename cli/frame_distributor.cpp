@@ -1,5 +1,7 @@
 #include "cli/frame_distributor.h"
 
+#include <cstdio>
+
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -96,5 +98,9 @@ std::vector<std::string> FrameDistributor::gather(const std::string& mine) {
 }
 
 bool FrameDistributor::any(bool mine) { return api_ ? api_->max(mine ? 1 : 0) != 0 : mine; }
+
+void FrameDistributor::report_failure(size_t frame, const char* what) const {
+  std::fprintf(stderr, "ocular: error: MPI rank %d: frame %zu: %s\n", rank_, frame, what);
+}
 
 }  // namespace ocular::cli

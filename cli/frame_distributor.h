@@ -29,8 +29,28 @@ class FrameDistributor {
   std::vector<std::string> gather(const std::string& mine);
   // Collective: whether any rank passed true.
   bool any(bool mine);
+  // Hands out 0 .. count-1 (begin) and runs body(i) for each index this rank gets. In one
+  // process an exception from body propagates. Under MPI a failing index is said in one
+  // line naming its frame (frame_of(i)), the rank goes on with the others, and the result
+  // is true (the caller then fails the run after the collectives, any()).
+  template <class FrameOf, class Body>
+  bool run(size_t count, FrameOf frame_of, Body body) {
+    bool failed = false;
+    begin(count);
+    while (const std::optional<size_t> i = next()) {
+      try {
+        body(*i);
+      } catch (const std::exception& e) {
+        if (!distributed()) throw;
+        report_failure(frame_of(*i), e.what());
+        failed = true;
+      }
+    }
+    return failed;
+  }
 
  private:
+  void report_failure(size_t frame, const char* what) const;  // "ocular: error: MPI rank R: frame K: ..."
   struct Api;
   Api* api_ = nullptr;
   int rank_ = 0, size_ = 1;

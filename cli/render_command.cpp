@@ -470,52 +470,45 @@ int run_render(const RenderArgs& args) {
   std::vector<Vec3d> p0, p1;
   auto between = std::make_shared<Structure>(*scene.structures[0].data);
   size_t done = 0;
-  bool failed = false;
   Backends backends;
-  dist.begin(images);
-  while (const std::optional<size_t> i = dist.next()) {
-    const size_t a = n_interp > 1 ? *i / n_interp : *i, j = n_interp > 1 ? *i % n_interp : 0;
+  // One rank's bad frame: said there (its files are not written), the other frames go on,
+  // and the run fails at the end.
+  auto frame_of = [&](size_t i) { return tf.frames()[n_interp > 1 ? i / n_interp : i]; };
+  const bool failed = dist.run(images, frame_of, [&](size_t i) {
+    const size_t a = n_interp > 1 ? i / n_interp : i, j = n_interp > 1 ? i % n_interp : 0;
     const size_t k = tf.frames()[a];
-    const size_t index = n_interp > 1 ? *i : k;
-    try {
-      std::string shown = std::to_string(k);
-      if (j == 0) {
-        tf.load(k);
-        scene.structures[0].data = traj.fit.empty() ? tf.structure() : tf.fitted_structure();
-      } else {
-        const double t = double(j) / double(n_interp);
-        if (pair_of != a) {
-          p0 = positions(k);
-          p1 = positions(tf.frames()[a + 1]);
-          pair_of = a;
-        }
-        for (size_t n = 0; n < p0.size(); ++n) between->position[n] = p0[n] * (1 - t) + p1[n] * t;
-        between->has_coordinates = true;
-        scene.structures[0].data = between;
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%zu + %.4g", k, t);
-        shown = std::string(buf) + " of the way to " + std::to_string(tf.frames()[a + 1]);
+    const size_t index = n_interp > 1 ? i : k;
+    std::string shown = std::to_string(k);
+    if (j == 0) {
+      tf.load(k);
+      scene.structures[0].data = traj.fit.empty() ? tf.structure() : tf.fitted_structure();
+    } else {
+      const double t = double(j) / double(n_interp);
+      if (pair_of != a) {
+        p0 = positions(k);
+        p1 = positions(tf.frames()[a + 1]);
+        pair_of = a;
       }
-      const std::string exr_k = png_only ? "" : frame_path(args.output, index);
-      const std::string png_k = png_only ? frame_path(args.output, index) : replace_extension(exr_k, ".png");
-      FrameOutput output(exr_k, png_k, encoding);
-      std::map<std::string, std::string> meta{{"ocular:trajectory", traj.path}, {"ocular:frame", shown}};
-      if (tf.frame().time_ps && j == 0) meta["ocular:time_ps"] = std::to_string(*tf.frame().time_ps);
-      if (!traj.fit.empty()) meta["ocular:fit_selection"] = traj.fit;
-      camera = render_one(args, source, scene, camera, output, png_only ? png_k : exr_k + ", " + png_k, backends, meta);
-      ++done;
-      if (!args.quiet)
-        std::fprintf(stderr, "ocular: frame %s (%zu of %zu%s)%s\n", shown.c_str(), done, images,
-                     dist.distributed() ? (" on MPI rank " + std::to_string(dist.rank())).c_str() : "",
-                     tf.rmsd_A() && j == 0 ? (": fit RMSD " + std::to_string(*tf.rmsd_A()) + " A").c_str() : "");
-    } catch (const std::exception& e) {
-      if (!dist.distributed()) throw;
-      // One rank's bad frame: said here (its files are not written), the other frames go
-      // on, and the run fails at the end.
-      std::fprintf(stderr, "ocular: error: MPI rank %d: frame %zu: %s\n", dist.rank(), k, e.what());
-      failed = true;
+      for (size_t n = 0; n < p0.size(); ++n) between->position[n] = p0[n] * (1 - t) + p1[n] * t;
+      between->has_coordinates = true;
+      scene.structures[0].data = between;
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%zu + %.4g", k, t);
+      shown = std::string(buf) + " of the way to " + std::to_string(tf.frames()[a + 1]);
     }
-  }
+    const std::string exr_k = png_only ? "" : frame_path(args.output, index);
+    const std::string png_k = png_only ? frame_path(args.output, index) : replace_extension(exr_k, ".png");
+    FrameOutput output(exr_k, png_k, encoding);
+    std::map<std::string, std::string> meta{{"ocular:trajectory", traj.path}, {"ocular:frame", shown}};
+    if (tf.frame().time_ps && j == 0) meta["ocular:time_ps"] = std::to_string(*tf.frame().time_ps);
+    if (!traj.fit.empty()) meta["ocular:fit_selection"] = traj.fit;
+    camera = render_one(args, source, scene, camera, output, png_only ? png_k : exr_k + ", " + png_k, backends, meta);
+    ++done;
+    if (!args.quiet)
+      std::fprintf(stderr, "ocular: frame %s (%zu of %zu%s)%s\n", shown.c_str(), done, images,
+                   dist.distributed() ? (" on MPI rank " + std::to_string(dist.rank())).c_str() : "",
+                   tf.rmsd_A() && j == 0 ? (": fit RMSD " + std::to_string(*tf.rmsd_A()) + " A").c_str() : "");
+  });
   if (dist.any(failed)) return 1;
   if (movie) {
     std::vector<std::string> pngs;

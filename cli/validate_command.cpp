@@ -257,34 +257,28 @@ int run_validate(const ValidateArgs& args) {
       std::vector<std::string> failures;
     };
     std::vector<FrameResult> results;
-    bool failed = false;
-    dist.begin(tf.frames().size());
-    while (const std::optional<size_t> i = dist.next()) {
-      const size_t k = tf.frames()[*i];
-      try {
-        tf.load(k);
-        Scene sk = job.scene;
-        sk.structures[0].data = job.traj.fit.empty() ? tf.structure() : tf.fitted_structure();
-        const std::string name = job.name + "@" + std::to_string(k);
-        ProgressBar bar(!args.quiet && !dist.distributed() && ProgressBar::stderr_is_terminal());
-        opt.interrupter = &bar;
-        validate::SceneValidation r = validate::validate_scene(sk, name, job.path, opt, rt);
-        bar.finish();
-        r.report["trajectory_name"] = job.name;
-        r.report["trajectory"] = job.traj.path;
-        r.report["frame"] = k;
-        r.report["time_ps"] = tf.frame().time_ps ? nlohmann::json(*tf.frame().time_ps) : nlohmann::json(nullptr);
-        r.report["rmsd_A"] = tf.rmsd_A() ? nlohmann::json(*tf.rmsd_A()) : nlohmann::json(nullptr);
-        std::vector<std::string> f;
-        for (const std::string& x : r.failures) f.push_back(name + " " + x);
-        if (!dist.distributed()) print_rows(name, r.report);
-        results.push_back({*i, std::move(r.report), std::move(r.html), std::move(f)});
-      } catch (const std::exception& e) {
-        if (!dist.distributed()) throw;
-        std::fprintf(stderr, "ocular: error: MPI rank %d: frame %zu: %s\n", dist.rank(), k, e.what());
-        failed = true;
-      }
-    }
+    const bool failed = dist.run(
+        tf.frames().size(), [&](size_t i) { return tf.frames()[i]; },
+        [&](size_t i) {
+          const size_t k = tf.frames()[i];
+          tf.load(k);
+          Scene sk = job.scene;
+          sk.structures[0].data = job.traj.fit.empty() ? tf.structure() : tf.fitted_structure();
+          const std::string name = job.name + "@" + std::to_string(k);
+          ProgressBar bar(!args.quiet && !dist.distributed() && ProgressBar::stderr_is_terminal());
+          opt.interrupter = &bar;
+          validate::SceneValidation r = validate::validate_scene(sk, name, job.path, opt, rt);
+          bar.finish();
+          r.report["trajectory_name"] = job.name;
+          r.report["trajectory"] = job.traj.path;
+          r.report["frame"] = k;
+          r.report["time_ps"] = tf.frame().time_ps ? nlohmann::json(*tf.frame().time_ps) : nlohmann::json(nullptr);
+          r.report["rmsd_A"] = tf.rmsd_A() ? nlohmann::json(*tf.rmsd_A()) : nlohmann::json(nullptr);
+          std::vector<std::string> f;
+          for (const std::string& x : r.failures) f.push_back(name + " " + x);
+          if (!dist.distributed()) print_rows(name, r.report);
+          results.push_back({i, std::move(r.report), std::move(r.html), std::move(f)});
+        });
     if (dist.distributed()) {
       nlohmann::json mine = nlohmann::json::array();
       for (const FrameResult& r : results)
