@@ -125,7 +125,8 @@ TEST(CliMovie, BadNamesFailBeforeAnyFrameAndNoFfmpegLeavesTheImages) {
     const std::string bin = make_temp_dir("cli_movie_fakebin");
     write_file(bin + "/ffmpeg", "#!/bin/sh\necho 'Unknown encoder libx264' >&2\nexit 1\n");
     std::filesystem::permissions(bin + "/ffmpeg", std::filesystem::perms::owner_all);
-    PathOverride p(bin + ":" + p.old);
+    const char* path = std::getenv("PATH");
+    PathOverride p(bin + ":" + std::string(path ? path : "/usr/bin:/bin"));
     std::filesystem::remove(dir + "/f_00.png");
     std::filesystem::remove(dir + "/f_01.png");
     r = run_ocular(base + " --movie '" + dir + "/m.mp4'");
