@@ -229,18 +229,21 @@ int run_validate(const ValidateArgs& args) {
     }
     std::fflush(stdout);
   };
+  // One scene through the harness, its violated bounds named "SCENE method: ..." in
+  // r.failures; the progress bar on a terminal, and not under MPI (ranks share stderr).
   auto run_one = [&](const Scene& scene, const std::string& name, const std::string& source) {
-    ProgressBar bar(!args.quiet && ProgressBar::stderr_is_terminal());
+    ProgressBar bar(!args.quiet && !dist.distributed() && ProgressBar::stderr_is_terminal());
     opt.interrupter = &bar;
     validate::SceneValidation r = validate::validate_scene(scene, name, source, opt, rt);
     bar.finish();
-    for (const std::string& f : r.failures) failures.push_back(name + " " + f);
+    for (std::string& f : r.failures) f = name + " " + f;
     return r;
   };
   for (Job& job : jobs) {
     if (!job.frames) {
       if (dist.rank() != 0) continue;  // a single scene: rank 0's
       validate::SceneValidation r = run_one(job.scene, job.name, job.path);
+      failures.insert(failures.end(), r.failures.begin(), r.failures.end());
       print_rows(job.name, r.report);
       report["scenes"].push_back(std::move(r.report));
       pages.push_back(std::move(r.html));
@@ -265,19 +268,14 @@ int run_validate(const ValidateArgs& args) {
           Scene sk = job.scene;
           sk.structures[0].data = job.traj.fit.empty() ? tf.structure() : tf.fitted_structure();
           const std::string name = job.name + "@" + std::to_string(k);
-          ProgressBar bar(!args.quiet && !dist.distributed() && ProgressBar::stderr_is_terminal());
-          opt.interrupter = &bar;
-          validate::SceneValidation r = validate::validate_scene(sk, name, job.path, opt, rt);
-          bar.finish();
+          validate::SceneValidation r = run_one(sk, name, job.path);
           r.report["trajectory_name"] = job.name;
           r.report["trajectory"] = job.traj.path;
           r.report["frame"] = k;
           r.report["time_ps"] = tf.frame().time_ps ? nlohmann::json(*tf.frame().time_ps) : nlohmann::json(nullptr);
           r.report["rmsd_A"] = tf.rmsd_A() ? nlohmann::json(*tf.rmsd_A()) : nlohmann::json(nullptr);
-          std::vector<std::string> f;
-          for (const std::string& x : r.failures) f.push_back(name + " " + x);
           if (!dist.distributed()) print_rows(name, r.report);
-          results.push_back({i, std::move(r.report), std::move(r.html), std::move(f)});
+          results.push_back({i, std::move(r.report), std::move(r.html), std::move(r.failures)});
         });
     if (dist.distributed()) {
       nlohmann::json mine = nlohmann::json::array();

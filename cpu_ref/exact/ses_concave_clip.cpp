@@ -39,12 +39,18 @@ struct Polygon {
   std::vector<Vec3d> d, m;
 };
 
-Polygon polygon_of(const ConcaveClipView& v, const SesConcave& c) {
+Polygon polygon_from_corners(std::vector<Vec3d> corners) {
   Polygon poly;
-  const size_t n = c.atoms.size();
-  for (uint32_t a : c.atoms) poly.d.push_back(normalize(v.centers[a] - c.center));
+  poly.d = std::move(corners);
+  const size_t n = poly.d.size();
   for (size_t k = 0; k < n; ++k) poly.m.push_back(normalize(cross(poly.d[k], poly.d[(k + 1) % n])));
   return poly;
+}
+
+Polygon polygon_of(const ConcaveClipView& v, const SesConcave& c) {
+  std::vector<Vec3d> d;
+  for (uint32_t a : c.atoms) d.push_back(normalize(v.centers[a] - c.center));
+  return polygon_from_corners(std::move(d));
 }
 
 // Cosine of the angular distance from unit vector a to the polygon (1 inside): the
@@ -64,6 +70,15 @@ double cos_to_polygon(const Polygon& poly, const Vec3d& a) {
     best = std::max({best, dot(a, d0), dot(a, d1)});
   }
   return best;
+}
+
+// Distance from q + r to the polygon of the probe sphere |x - q| = p (vertex caps ignored):
+// by the law of cosines with the polygon's nearest direction.
+double polygon_distance(const Polygon& poly, const Vec3d& r, double p) {
+  const double d = length(r);
+  if (!(d > 0)) return p;
+  const double cmax = cos_to_polygon(poly, r / d);
+  return std::sqrt(std::max(0.0, d * d + p * p - 2 * d * p * cmax));
 }
 
 // Area, moment (in the local frame e1, e2, z) accumulated along meridians.
@@ -382,10 +397,7 @@ bool window_may_reach(const Vec3d& ring_center, const Vec3d& e1, const Vec3d& e2
   // minimum is at least (h(a) + h(b) - rho (b - a)) / 2.
   auto h = [&](double psi) {
     const Vec3d r = ring_center + (e1 * std::cos(psi) + e2 * std::sin(psi)) * rho;
-    const double d = length(r);
-    if (!(d > 0)) return -p;
-    const double cmax = cos_to_polygon(poly, r / d);
-    return std::sqrt(std::max(0.0, d * d + p * p - 2 * d * p * cmax)) - p;
+    return length(r) > 0 ? polygon_distance(poly, r, p) - p : -p;
   };
   const double margin = 1e-9 * p;
   struct Span { double a, b, ha, hb; int depth; };
@@ -426,16 +438,14 @@ void polygon_grid(const Polygon& poly, Visit visit) {
 // when this holds, nothing of the molecule clips the patch. The boundary's features:
 //  - the other point q' where the three SAS spheres meet (q mirrored through the plane of
 //    the centers): the polygon's nearest point to it, exactly;
-//  - the three ring arcs, each from q to q' outside the third ball: about the ring's axis
-//    every polygon point lies at an azimuth between q's and the third atom's (the contacts
-//    of the pair on the axis plane of q, the third's toward its center; no point reaches
-//    the axis when the ring is no spindle, rho > p), i.e. on the arc the third ball
-//    covers, so along the exposed arc the distance is least at its ends q and q';
+//  - the three ring arcs, each from q to q' outside the third ball: when every polygon point
+//    lies, about the ring's axis, in the wedge that the third ball covers (tested exactly
+//    below), the distance along the exposed arc is least at its ends q and q';
 //  - the three faces: at the polygon grid (the detection's), a point whose radial
 //    projection onto an own SAS sphere lies within p must have it covered by one of the
 //    other two balls, and every grid point must lie inside the union.
-// False where any of these fails (then the molecule's own features decide), for a spindle
-// ring, collinear or cocircular atoms.
+// False where any of these fails (then the molecule's own features decide), and for
+// collinear or cocircular atoms.
 bool unclipped_by_own_atoms(const ConcaveClipView& v, const SesConcave& c, const Polygon& poly,
                             const std::vector<SphereCap>& vcaps) {
   if (c.atoms.size() != 3) return false;
@@ -456,10 +466,7 @@ bool unclipped_by_own_atoms(const ConcaveClipView& v, const SesConcave& c, const
   bool qp_is_a_vertex = false;
   for (uint32_t o : c.overlaps)
     qp_is_a_vertex = qp_is_a_vertex || length(v.patches.concave[o].center - q - qp) <= 1e-9 * p;
-  if (!qp_is_a_vertex) {
-    const double cmax = cos_to_polygon(poly, qp / D);
-    if (!(std::sqrt(std::max(0.0, D * D + p * p - 2 * D * p * cmax)) > p * (1 + 1e-9))) return false;
-  }
+  if (!qp_is_a_vertex && !(polygon_distance(poly, qp, p) > p * (1 + 1e-9))) return false;
   // Each ring (atoms a, b; third t): the polygon within the wedge about the axis that ball t
   // covers, from the half-plane of q to that of q' through the third center. A plane through
   // the axis with unit normal w (toward the third atom) has the polygon's point q + p u on
@@ -521,11 +528,7 @@ bool concave_unclipped_by_own_atoms(const ConcaveClipView& v, const SesConcave& 
 
 bool ring_window_may_reach_polygon(const Vec3d& ring_center, const Vec3d& e1, const Vec3d& e2, double rho, double lo,
                                    double hi, const std::vector<Vec3d>& corners, double p) {
-  Polygon poly;
-  poly.d = corners;
-  for (size_t k = 0; k < corners.size(); ++k)
-    poly.m.push_back(normalize(cross(corners[k], corners[(k + 1) % corners.size()])));
-  return window_may_reach(ring_center, e1, e2, rho, lo, hi, poly, p);
+  return window_may_reach(ring_center, e1, e2, rho, lo, hi, polygon_from_corners(corners), p);
 }
 
 void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& near_saddles,
@@ -597,8 +600,8 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
       while (window_arc.size() < windows.size()) window_arc.push_back(arcs.size() - 1);
     }
   }
-  // Every arc within 2 p is kept for the choice of faces (a face bounded by a near arc is a
-  // candidate); only the windows that may clip go to the tests.
+  // Every arc entering B(mc, rc) is kept for the choice of faces (a face bounded by a near
+  // arc is a candidate); only the windows that may clip go to the tests.
   const std::vector<std::pair<uint32_t, uint32_t>> near_arcs = arcs;
   {
     std::vector<std::pair<uint32_t, uint32_t>> kept_arcs;
@@ -621,22 +624,6 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
     windows = std::move(kept_windows);
     window_arc = std::move(kept_window_arc);
   }
-  // Candidate faces: atoms (not this probe's) whose exposed face comes within 2 p of q:
-  // the radial projection of q is exposed, or one of the candidate arcs bounds the face.
-  // Distance from x (absolute) to the exposed face of atom a, HUGE_VAL unless below the
-  // bound: ConcaveClipFeatures::face_distance's rule on the patches' own arrays, without
-  // copying the cutting balls (detection only; `first`: balls to try first).
-  auto face_dist = [&](uint32_t a, const Vec3d& x, double bound, const std::vector<uint32_t>* first) {
-    return exposed_face_distance(v.centers[a], v.sas_radii[a], x, bound, [&](const Vec3d& y) {
-      auto covers = [&](uint32_t b) { return length2(y - v.centers[b]) < v.sas_radii[b] * v.sas_radii[b]; };
-      if (first)
-        for (uint32_t b : *first)
-          if (b != a && covers(b)) return true;
-      for (uint32_t k = P.cutting_begin[a]; k < P.cutting_begin[a + 1]; ++k)
-        if (covers(P.cutting[k])) return true;
-      return false;
-    });
-  };
   // The balls that may cover a point of sphere a inside B(mc, rc) (where every radial
   // projection the grid below tests lies: within p of a point of the polygon): the
   // touching atoms' first, then a's cutting balls; the others cannot (their caps on the
@@ -662,21 +649,20 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
       if (meets(P.cutting[k])) out->push_back(P.cutting[k]);
   };
   // Distance from x (absolute) to the exposed face of atom a, HUGE_VAL unless below the
-  // bound, the exposure decided by `balls` (balls_near's list for a). The ball that covers
-  // a point moves to the front: the grid's next point is near, and mostly covered by it.
-  auto face_dist_near = [&](uint32_t a, const Vec3d& x, double bound, std::vector<uint32_t>& balls) {
+  // bound (ConcaveClipFeatures::face_distance's rule on the patches' own arrays), the
+  // exposure decided by `balls` (balls_near's list for a: x's projection lies in the ball).
+  auto face_dist_near = [&](uint32_t a, const Vec3d& x, double bound, const std::vector<uint32_t>& balls) {
     return exposed_face_distance(v.centers[a], v.sas_radii[a], x, bound, [&](const Vec3d& y) {
-      for (size_t i = 0; i < balls.size(); ++i) {
-        const uint32_t b = balls[i];
-        if (length2(y - v.centers[b]) < v.sas_radii[b] * v.sas_radii[b]) {
-          std::swap(balls[0], balls[i]);
-          return true;
-        }
-      }
+      for (uint32_t b : balls)
+        if (length2(y - v.centers[b]) < v.sas_radii[b] * v.sas_radii[b]) return true;
       return false;
     });
   };
+  // Candidate faces: atoms (not this probe's) whose exposed face may come within p of the
+  // polygon, each with its balls_near list.
   std::vector<uint32_t> faces;
+  std::vector<std::vector<uint32_t>> face_balls;
+  std::vector<uint32_t> balls;
   ConcaveClipFeatures cand;
   cand.p_ = p;
   for (const auto& [si, k] : arcs) cand.add_arc(v, q, si, k);
@@ -688,15 +674,16 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
     const Vec3d ca = v.centers[a] - q;
     const double R = v.sas_radii[a], D = length(ca), Dm = length(v.centers[a] - mc);
     if (!(D < R + 2 * p) || !(Dm < R + rc) || !(Dm > R - rc)) continue;  // (all its rings are in near_saddles)
-    if (D > 0) {
-      const double cmax = cos_to_polygon(poly, ca / D);
-      if (std::sqrt(std::max(0.0, D * D + p * p - 2 * D * p * cmax)) > R + p) continue;
-    }
+    if (D > 0 && polygon_distance(poly, ca, p) > R + p) continue;
     // That cap meets the face iff one of the face's arcs enters the ball (a near arc), or the
     // cap lies in the face: then its center, the projection of mc, is exposed.
     bool near = false;
     for (const auto& [si, k] : near_arcs) near = near || P.saddles[si].i == a || P.saddles[si].j == a;
-    if (near || face_dist(a, mc, HUGE_VAL, &c.atoms) < HUGE_VAL) faces.push_back(a);
+    balls_near(a, &balls);  // the projection of mc lies within rc of it (|Dm - R| < rc)
+    if (near || face_dist_near(a, mc, HUGE_VAL, balls) < HUGE_VAL) {
+      faces.push_back(a);
+      face_balls.push_back(balls);
+    }
   }
   bool clipped = false;
   // (1) Probe positions sampled along each candidate arc: the clip cap of each, against
@@ -732,31 +719,21 @@ void find_concave_clips(const ConcaveClipView& v, const std::vector<uint32_t>& n
   // (2) A barycentric grid of the polygon outside the vertex caps, against every
   // candidate arc and face, and against the faces of the touching atoms.
   std::vector<uint32_t> own_hit;
-  {
-    std::vector<std::vector<uint32_t>> face_balls(faces.size()), own_balls(m);
-    for (size_t fi = 0; fi < faces.size(); ++fi) balls_near(faces[fi], &face_balls[fi]);
-    for (size_t o = 0; o < m; ++o) balls_near(c.atoms[o], &own_balls[o]);
-    constexpr int N = 8;
-    for (size_t fan = 1; fan + 1 < m; ++fan)
-      for (int a = 0; a <= N; ++a)
-        for (int b = 0; a + b <= N; ++b) {
-          const int w = N - a - b;
-          if (a == N || b == N || w == N) continue;
-          const Vec3d u = normalize(poly.d[0] * double(a) + poly.d[fan] * double(b) + poly.d[fan + 1] * double(w));
-          bool in_cap = false;
-          for (const SphereCap& vc : vcaps) in_cap = in_cap || dot(u, vc.n) > vc.a;
-          if (in_cap) continue;
-          const Vec3d x = u * p;  // relative to q
-          const Vec3d xa = q + x;
-          clipped = clipped || cand.moving_distance(x, p * (1 - 1e-9)) < HUGE_VAL;
-          for (size_t fi = 0; fi < faces.size() && !clipped; ++fi)
-            clipped = face_dist_near(faces[fi], xa, p * (1 - 1e-9), face_balls[fi]) < HUGE_VAL;
-          for (size_t o = 0; o < m; ++o)
-            if (std::find(own_hit.begin(), own_hit.end(), c.atoms[o]) == own_hit.end() &&
-                face_dist_near(c.atoms[o], xa, p * (1 - 1e-7), own_balls[o]) < HUGE_VAL)
-              own_hit.push_back(c.atoms[o]);
-        }
-  }
+  std::vector<std::vector<uint32_t>> own_balls(m);
+  for (size_t o = 0; o < m; ++o) balls_near(c.atoms[o], &own_balls[o]);
+  polygon_grid(poly, [&](const Vec3d& u) {
+    for (const SphereCap& vc : vcaps)
+      if (dot(u, vc.n) > vc.a) return;  // removed by another fixed probe anyway
+    const Vec3d x = u * p;  // relative to q
+    const Vec3d xa = q + x;
+    clipped = clipped || cand.moving_distance(x, p * (1 - 1e-9)) < HUGE_VAL;
+    for (size_t fi = 0; fi < faces.size() && !clipped; ++fi)
+      clipped = face_dist_near(faces[fi], xa, p * (1 - 1e-9), face_balls[fi]) < HUGE_VAL;
+    for (size_t o = 0; o < m; ++o)
+      if (std::find(own_hit.begin(), own_hit.end(), c.atoms[o]) == own_hit.end() &&
+          face_dist_near(c.atoms[o], xa, p * (1 - 1e-7), own_balls[o]) < HUGE_VAL)
+        own_hit.push_back(c.atoms[o]);
+  });
   if (!clipped && own_hit.empty()) return;
   c.clip_arcs = std::move(arcs);
   c.clip_faces = std::move(faces);
